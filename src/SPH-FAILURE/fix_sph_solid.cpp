@@ -493,7 +493,17 @@ void FixSPHSolid::refresh_derived()
     // shear modulus from the undamaged pressure (the EOS value)
     double p_raw = pressure[i];
     if (p_raw < 0.0 && damage[i] < 1.0) p_raw /= 1.0 - damage[i];
-    shear[i] = shear_modulus_of(i, p_raw);
+    // G and Y of the force-evaluation state: G for the Jaumann rate, Y for
+    // the radial returns of the corrector and the next predictor (one
+    // strength evaluation per atom and step)
+    const auto *mat = pair->material_of_type(type[i]);
+    if (!mat || mat->strength->is_fluid()) {
+      shear[i] = yield_cache[i] = 0.0;
+    } else {
+      mat->strength->moduli(
+          mat->strength_state(rho[i], energy[i], p_raw, eps_p[i], eps_p_rate[i]), shear[i],
+          yield_cache[i]);
+    }
     const double intact = 1.0 - damage[i];
     for (int k = 0; k < 6; k++) sigma[i][k] = intact * stress[i][k];
     for (int k = 0; k < 3; k++) sigma[i][k] -= pressure[i];
@@ -555,7 +565,7 @@ void FixSPHSolid::finalize_rates()
    start of the step
 ------------------------------------------------------------------------- */
 
-void FixSPHSolid::plastic_update(int i, double dt_step, bool predictor)
+void FixSPHSolid::plastic_update(int i, double dt_step)
 {
   const auto *mat = pair->material_of_type(atom->type[i]);
   if (!mat) return;
@@ -564,18 +574,11 @@ void FixSPHSolid::plastic_update(int i, double dt_step, bool predictor)
     return;
   }
   eps_p[i] = eps_p_old[i];
-  // the predictor returns onto the yield surface of the last corrector (the
-  // yield stress changes little in a step); the corrector evaluates it anew
-  // at the corrected state. G is the shear modulus of the last force
-  // evaluation (it only scales the plastic strain increment).
-  double Y = yield_cache[i];
-  if (!predictor || !(Y > 0.0)) {
-    double p, c;
-    mat->eos->evaluate(rho[i], energy[i], p, c);
-    Y = mat->strength->yield_stress(
-        mat->strength_state(rho[i], energy[i], p, eps_p[i], eps_p_rate[i]));
-    yield_cache[i] = Y;
-  }
+  // both returns use the yield stress of the last force evaluation
+  // (refresh_derived): the predictor that of the step before, the
+  // corrector that of this step's predicted state, which differs from the
+  // corrected state by O(dt^2). G only scales the plastic strain increment.
+  const double Y = yield_cache[i];
   const double deps = radial_return(stress[i], shear[i], Y);
   eps_p[i] = eps_p_old[i] + deps;
   eps_p_rate[i] = (dt_step > 0.0) ? deps / dt_step : 0.0;
@@ -686,7 +689,7 @@ void FixSPHSolid::initial_integrate(int)
     clamp_h(i);
     if (strength) {
       eps_p_old[i] = eps_p[i];
-      plastic_update(i, dtv, true);
+      plastic_update(i, dtv);
     }
   }
 }
@@ -728,7 +731,7 @@ void FixSPHSolid::final_integrate()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     clamp_h(i);
-    if (strength) plastic_update(i, dtv, false);
+    if (strength) plastic_update(i, dtv);
   }
   have_pred = 1;
 }

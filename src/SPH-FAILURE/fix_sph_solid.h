@@ -160,11 +160,11 @@ class FixSPHSolid : public Fix {
 
   double *eps_p_old;
   double *damage_pred;    // damage of the last force evaluation (damage evolves after it)
-  double *yield_cache;    // yield stress of the last corrector
+  double *yield_cache;    // yield stress of the last force evaluation (refresh_derived)
   int have_pred;    // 1 once a step has been taken (also read from restarts)
   bool swapped;
   void swap_predicted_state();
-  void plastic_update(int i, double dt_step, bool predictor);
+  void plastic_update(int i, double dt_step);
 
   struct InitValue {
     std::string variable;    // atom-style variable name, or empty

@@ -119,6 +119,12 @@ double StrengthSteinbergGuinan::yield_stress(const StrengthState &s) const
   return Y * G / G0_;
 }
 
+void StrengthSteinbergGuinan::moduli(const StrengthState &s, double &G, double &Y) const
+{
+  G = sg_shear_modulus(G0_, A_, B_, s);
+  Y = (G > 0.0) ? std::min(Y0_ * sg_hardening(beta_, n_, eps_i_, s.eps_p), Ymax_) * G / G0_ : 0.0;
+}
+
 /* ---------------------------------------------------------------------- */
 
 StrengthSteinbergGuinanLund::StrengthSteinbergGuinanLund(const ParamSet &params)
@@ -221,6 +227,18 @@ double StrengthSteinbergGuinanLund::yield_stress(const StrengthState &s) const
   const double YT = std::min(thermal_stress(s.eps_p_rate, s.temperature), YTmax_);
   const double YA = std::min(YA_ * sg_hardening(beta_, n_, eps_i_, s.eps_p), Ymax_);
   return (YT + YA) * G / G0_;
+}
+
+void StrengthSteinbergGuinanLund::moduli(const StrengthState &s, double &G, double &Y) const
+{
+  G = sg_shear_modulus(G0_, A_, B_, s);
+  if (G <= 0.0) {
+    Y = 0.0;
+    return;
+  }
+  const double YT = std::min(thermal_stress(s.eps_p_rate, s.temperature), YTmax_);
+  const double YA = std::min(YA_ * sg_hardening(beta_, n_, eps_i_, s.eps_p), Ymax_);
+  Y = (YT + YA) * G / G0_;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -57,6 +57,13 @@ class Strength {
   virtual double shear_modulus(const StrengthState &s) const = 0;
   // von Mises yield stress; kNoYield means purely elastic
   virtual double yield_stress(const StrengthState &s) const = 0;
+  // both at one state (the integrator's per-step call): models whose yield
+  // stress scales with G override it to evaluate G once
+  virtual void moduli(const StrengthState &s, double &G, double &Y) const
+  {
+    G = shear_modulus(s);
+    Y = yield_stress(s);
+  }
 
   static std::unique_ptr<Strength> create(const std::string &name, const ParamSet &params);
   static bool is_known(const std::string &name);
@@ -118,6 +125,7 @@ class StrengthSteinbergGuinan : public Strength {
   double reference_shear_modulus() const override { return G0_; }
   double shear_modulus(const StrengthState &s) const override;
   double yield_stress(const StrengthState &s) const override;
+  void moduli(const StrengthState &s, double &G, double &Y) const override;
 
   // the reference temperature of the B term, fixed by the model's definition
   static constexpr double kTref = 300.0;
@@ -147,6 +155,7 @@ class StrengthSteinbergGuinanLund : public Strength {
   double reference_shear_modulus() const override { return G0_; }
   double shear_modulus(const StrengthState &s) const override;
   double yield_stress(const StrengthState &s) const override;
+  void moduli(const StrengthState &s, double &G, double &Y) const override;
 
   // the root Y_T of the rate equation (before the YTmax cap): 0 for a zero
   // rate, YP for rates at or above the largest rate the equation allows,
