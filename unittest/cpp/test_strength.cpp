@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -187,6 +188,11 @@ TEST(StrengthSteinbergGuinan, HandValues)
     const StrengthState s = state(c.P, c.T, c.eps, c.eta);
     EXPECT_NEAR(sg.shear_modulus(s), G, 1e-12 * G0) << "P " << c.P << " T " << c.T;
     EXPECT_NEAR(sg.yield_stress(s), Yw * G / G0, 1e-12 * Y0) << "P " << c.P << " T " << c.T;
+    // the integrator's combined call (one G evaluation) gives the same pair
+    double Gm = -1.0, Ym = -1.0;
+    sg.moduli(s, Gm, Ym);
+    EXPECT_NEAR(Gm, G, 1e-12 * G0) << "P " << c.P << " T " << c.T;
+    EXPECT_NEAR(Ym, Yw * G / G0, 1e-12 * Y0) << "P " << c.P << " T " << c.T;
   }
 }
 
@@ -220,6 +226,10 @@ TEST(StrengthSteinbergGuinan, MeltAndClamp)
   s.temperature = 2500;
   EXPECT_EQ(sg.shear_modulus(s), 0.0);
   EXPECT_EQ(sg.yield_stress(s), 0.0);
+  double Gm = -1.0, Ym = -1.0;
+  sg.moduli(s, Gm, Ym);
+  EXPECT_EQ(Gm, 0.0);
+  EXPECT_EQ(Ym, 0.0);
 
   // no melt given: 1 - B (T - 300) < 0 above 300 + 1/B = 2952.5 K, clamped
   StrengthState hot = state(0, 3500, 0.0);
@@ -568,4 +578,32 @@ TEST(MaterialLibrary, WrongUnits)
   const std::string msg =
       error_of([] { MaterialFile::read(library_path(), "cgs", {"copper"}); });
   EXPECT_TRUE(contains(msg, "do not match")) << msg;
+}
+
+// moduli() of every model equals its shear_modulus() and yield_stress() at
+// the same state, including melt (G = Y = 0) and the rate-dependent models
+TEST(StrengthModuli, MatchesSeparateCalls)
+{
+  const SGLConst c;
+  std::vector<std::unique_ptr<Strength>> models;
+  models.push_back(Strength::create("steinberg_guinan", copper_sg()));
+  models.push_back(Strength::create("steinberg_guinan_lund", sgl_params(c)));
+  models.push_back(Strength::create("elastic_plastic", make_params({{"G", 80e9}, {"Y", 1e9}})));
+  for (const auto &m : models) {
+    for (double T : {300.0, 800.0, 1700.0}) {
+      for (double rate : {1e-3, 1e3, 1e5}) {
+        StrengthState s = state(3e9, T, 0.02, 1.03);
+        s.eps_p_rate = rate;
+        s.melt_temperature = 1600.0;
+        double G = -1.0, Y = -1.0;
+        m->moduli(s, G, Y);
+        EXPECT_DOUBLE_EQ(G, m->shear_modulus(s)) << m->name() << " T " << T;
+        EXPECT_DOUBLE_EQ(Y, m->yield_stress(s)) << m->name() << " T " << T;
+        if (T > 1600.0 && std::string(m->name()) != "elastic_plastic") {
+          EXPECT_EQ(G, 0.0) << m->name();
+          EXPECT_EQ(Y, 0.0) << m->name();
+        }
+      }
+    }
+  }
 }
