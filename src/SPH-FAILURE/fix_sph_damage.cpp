@@ -214,8 +214,9 @@ void FixSPHDamage::end_of_step()
     double p_eff, c;
     core->eos_state(i, p_eff, c);
     const double D = core->damage[i];
-    const double p_raw = (p_eff < 0.0 && D < 1.0) ? p_eff / (1.0 - D) : p_eff;
-    const double G = core->shear_modulus_of(i, p_raw);
+    // G of the last force evaluation (fix sph/solid evaluates the strength
+    // model once per step; the corrected state differs by O(dt^2))
+    const double G = core->shear[i];
     double s_eff[6];
     for (int k = 0; k < 6; k++) s_eff[k] = (1.0 - D) * core->stress[i][k];
     // eq. 2: largest principal value of the effective total stress over E

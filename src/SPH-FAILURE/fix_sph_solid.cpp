@@ -485,7 +485,7 @@ void FixSPHSolid::refresh_derived()
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
   const int *type = atom->type;
-  const double inv_dim = 1.0 / domain->dimension;
+  const int dim = domain->dimension;
 
   for (int i = 0; i < nlocal; i++) {
     eos_state(i, pressure[i], soundspeed[i]);
@@ -510,7 +510,9 @@ void FixSPHSolid::refresh_derived()
     if (tensile) {
       artificial_stress(sigma[i], eps_art, artstress[i]);
       const double m = rmass ? rmass[i] : mass[type[i]];
-      spacing[i] = (rho[i] > 0.0) ? std::pow(m / rho[i], inv_dim) : 0.0;
+      // (V^(1/d) without pow: sqrt in 2-D, cbrt in 3-D)
+      const double vol = (rho[i] > 0.0) ? m / rho[i] : 0.0;
+      spacing[i] = (dim == 2) ? std::sqrt(vol) : (dim == 3 ? std::cbrt(vol) : vol);
     }
   }
 }

@@ -39,6 +39,17 @@ void SPHFailure::sym3_eigenvalues(const double a[6], double eig[3])
   const double xy = a[3] * inv, xz = a[4] * inv, yz = a[5] * inv;
 
   const double off = xy * xy + xz * xz + yz * yz;
+  if (off != 0.0 && xz == 0.0 && yz == 0.0) {
+    // plane (2-D) tensors: the xy block in closed form, zz apart; no acos/cos
+    const double mean = 0.5 * (a[0] + a[1]);
+    const double rad = std::hypot(0.5 * (a[0] - a[1]), a[3]);
+    double d[3] = {mean + rad, mean - rad, a[2]};
+    std::sort(d, d + 3, [](double u, double v) { return u > v; });
+    eig[0] = d[0];
+    eig[1] = d[1];
+    eig[2] = d[2];
+    return;
+  }
   if (off == 0.0) {
     // diagonal: exact
     double d[3] = {a[0], a[1], a[2]};

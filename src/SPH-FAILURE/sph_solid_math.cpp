@@ -93,12 +93,13 @@ void SPHFailure::artificial_stress(const double sigma[6], double eps, double R[6
     const double l1 = mean + rad, l2 = mean - rad;
     const double r1 = (l1 > 0.0) ? -eps * l1 : 0.0, r2 = (l2 > 0.0) ? -eps * l2 : 0.0;
     if (rad > 0.0) {
-      // unit eigenvector of l1: (cos t, sin t) with tan 2t = 2c / (a - b)
-      const double t = 0.5 * std::atan2(2.0 * c, a - b);
-      const double ct = std::cos(t), st = std::sin(t);
-      R[XX] = r1 * ct * ct + r2 * st * st;
-      R[YY] = r1 * st * st + r2 * ct * ct;
-      R[XY] = (r1 - r2) * ct * st;
+      // unit eigenvector of l1: (cos t, sin t) with cos 2t = (a - b) / (2 rad),
+      // sin 2t = c / rad; cos^2 t, sin^2 t and cos t sin t from the double
+      // angle, without trigonometric calls
+      const double C = 0.5 * (a - b) / rad, S = c / rad;
+      R[XX] = 0.5 * (r1 * (1.0 + C) + r2 * (1.0 - C));
+      R[YY] = 0.5 * (r1 * (1.0 - C) + r2 * (1.0 + C));
+      R[XY] = 0.5 * (r1 - r2) * S;
     } else {
       R[XX] = R[YY] = r1;
     }

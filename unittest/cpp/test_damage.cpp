@@ -121,6 +121,25 @@ TEST(DamageStrain, EigenvaluesOfRotatedTensors)
   EXPECT_NEAR(e[0] / 3.0e-300, 1.0, 1e-12);
 }
 
+// plane (2-D) tensors take the closed-form path: rotations about z of
+// diag(l1, l2, l3), l3 anywhere in the order
+TEST(DamageStrain, EigenvaluesOfPlaneTensors)
+{
+  for (double l3 : {5.0, 0.5, -9.0}) {
+    for (int k = 0; k < 36; k++) {
+      const double th = (k + 0.21) * 3.14159265358979323846 / 18.0;
+      const double c = std::cos(th), s = std::sin(th);
+      const double l1 = 2.0e9, l2 = -3.0e8;
+      const double t[6] = {c * c * l1 + s * s * l2, s * s * l1 + c * c * l2, l3 * 1e8,
+                           c * s * (l1 - l2), 0.0, 0.0};
+      double ref[3] = {l1, l2, l3 * 1e8}, e[3];
+      std::sort(ref, ref + 3, [](double a, double b) { return a > b; });
+      sym3_eigenvalues(t, e);
+      for (int i = 0; i < 3; i++) EXPECT_NEAR(e[i], ref[i], 1e-6 * l1) << "theta " << th;
+    }
+  }
+}
+
 TEST(DamageStrain, HandMadeStress)
 {
   const double E = youngs_modulus(kBulk, kShear);

@@ -125,6 +125,32 @@ TEST(SolidMath, ArtificialStressActsOnTensilePrincipalStresses)
   for (double v : R) EXPECT_EQ(v, 0.0);
 }
 
+// plane tensors at angles around the circle, both in-plane principal
+// stresses tensile or mixed: R = -eps Q diag(max(l, 0)) Q^T, built here from
+// the rotation itself
+TEST(SolidMath, ArtificialStressPlaneAllAngles)
+{
+  const double eps = 0.2;
+  for (double l2 : {3.0e8, -4.0e8}) {
+    const double l1 = 7.0e8, l3 = -1.0e8;
+    for (int k = 0; k < 24; k++) {
+      const double th = (k + 0.37) * kPi / 12.0;
+      const double c = std::cos(th), s = std::sin(th);
+      const double sig[6] = {c * c * l1 + s * s * l2, s * s * l1 + c * c * l2, l3,
+                             c * s * (l1 - l2), 0.0, 0.0};
+      double R[6];
+      artificial_stress(sig, eps, R);
+      const double r1 = -eps * l1, r2 = l2 > 0.0 ? -eps * l2 : 0.0;
+      EXPECT_NEAR(R[0], c * c * r1 + s * s * r2, 1e-6 * l1) << "theta " << th;
+      EXPECT_NEAR(R[1], s * s * r1 + c * c * r2, 1e-6 * l1) << "theta " << th;
+      EXPECT_NEAR(R[3], c * s * (r1 - r2), 1e-6 * l1) << "theta " << th;
+      EXPECT_EQ(R[2], 0.0);
+      EXPECT_EQ(R[4], 0.0);
+      EXPECT_EQ(R[5], 0.0);
+    }
+  }
+}
+
 TEST(SolidMath, GradientCorrectionInvertsB)
 {
   // L_true = A; the SPH sum gives A B for a kernel-normalisation matrix B
