@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The tensile-rod validation runs of issue 6 (longer than the test suite
+# allows): v0 = 10 and 100 m/s at 100x25, 200x50 and 400x100 nodes, then the
+# figures, the mass distributions and the checks, written to
+# examples/tensile_rod/results/ (validation.md and validation.json are committed).
+#
+#   bash examples/tensile_rod/run_validation.sh            # all runs
+#   RUNS="100:10 200:10" NP=2 bash examples/tensile_rod/run_validation.sh
+#
+# RUNS lists nx:v0 pairs; NP is the number of MPI ranks per run. Runs whose
+# final dump exists are not repeated (delete OUT to start over). Wall time on
+# 2 cores: 100x25 ~1 min, 200x50 ~5 min, 400x100 ~40 min per velocity.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+source "$ROOT/scripts/setup.sh"
+RUNS="${RUNS:-100:10 200:10 400:10 100:100 200:100 400:100}"
+NP="${NP:-2}"
+OUT="${OUT:-$ROOT/out/tensile_rod_validation}"
+mkdir -p "$OUT"
+cd "$ROOT/examples/tensile_rod"
+for run in $RUNS; do
+  nx="${run%%:*}"
+  v0="${run##*:}"
+  name="rod_${nx}x$((nx / 4))_v${v0}"
+  if [ -s "$OUT/$name.final.dump" ]; then
+    echo "validation: $name done before, kept"
+    continue
+  fi
+  echo "validation: $name on $NP ranks ($(date +%H:%M:%S))"
+  start=$(date +%s)
+  "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.tensile_rod -var nx "$nx" -var v0 "$v0" \
+    -var out "$OUT/$name" -log "$OUT/$name.log" -screen none
+  echo "$(( $(date +%s) - start )) $NP" > "$OUT/$name.wall_s"
+  grep -E "^TENSILE_ROD" "$OUT/$name.log" || true
+done
+"$VENV/bin/python" validate.py "$OUT" --results "$ROOT/examples/tensile_rod/results"

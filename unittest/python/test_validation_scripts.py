@@ -1,0 +1,55 @@
+"""The measures of the examples' validation scripts (run_validation.sh ->
+validate.py), against values worked out by hand."""
+
+import importlib.util
+import math
+import os
+
+import numpy as np
+import pytest
+
+from sphtest import ROOT
+
+
+def load(example):
+    path = os.path.join(ROOT, "examples", example, "validate.py")
+    spec = importlib.util.spec_from_file_location(f"validate_{example}", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_l1_distance_of_two_single_fragment_distributions():
+    rod = load("tensile_rod")
+    total = 10.0
+    # F_a jumps 0 -> 1 at x = 0.5, F_b at x = 0.7: linear distance 0.2, log
+    # distance log10(0.7 / 0.5) / 4
+    a = ("a", np.array([5.0]), np.array([1.0]), total)
+    b = ("b", np.array([7.0]), np.array([1.0]), total)
+    dlin, dlog = rod.l1_distances(a, b)
+    assert dlin == pytest.approx(0.2, abs=1e-4)
+    assert dlog == pytest.approx(math.log10(0.7 / 0.5) / 4.0, abs=1e-4)
+    assert rod.l1_distances(a, a) == (0.0, 0.0)
+
+
+def test_l1_distance_with_dust_steps():
+    rod = load("tensile_rod")
+    total = 1.0
+    # a: half the mass as dust of 1e-3 each (F = 0.5 from x = 1e-3), the rest
+    # one fragment; b: a single piece of the whole mass
+    a = ("a", np.array([1e-3, 0.5]), np.array([0.5, 1.0]), total)
+    b = ("b", np.array([1.0]), np.array([1.0]), total)
+    dlin, dlog = rod.l1_distances(a, b)
+    # |F_a - F_b| = 0.5 on [1e-3, 0.5), 1 on [0.5, 1)
+    assert dlin == pytest.approx(0.5 * (0.5 - 1e-3) + 0.5, abs=1e-4)
+    assert dlog == pytest.approx((0.5 * (math.log10(0.5) + 3.0) + (-math.log10(0.5))) / 4.0,
+                                 abs=1e-4)
+
+
+def test_run_names_are_parsed():
+    rod = load("tensile_rod")
+    m = rod.RUN_NAME.search("rod_400x100_v10")
+    assert m and (m.group(1), m.group(2), m.group(3)) == ("400", "100", "10")
+    disk = load("tensile_disk")
+    m = disk.RUN_NAME.search("disk_nr200_pseudoplastic")
+    assert m and (m.group(1), m.group(2)) == ("200", "pseudoplastic")
