@@ -138,6 +138,17 @@ TEST(DamageStrain, EigenvaluesOfPlaneTensors)
       for (int i = 0; i < 3; i++) EXPECT_NEAR(e[i], ref[i], 1e-6 * l1) << "theta " << th;
     }
   }
+  // extreme magnitudes neither overflow nor underflow on the plane path
+  for (double big : {1.0e300, 1.0e-300}) {
+    const double c = std::cos(0.3), s = std::sin(0.3), l1 = 3.0 * big, l2 = -2.0 * big;
+    const double t[6] = {c * c * l1 + s * s * l2, s * s * l1 + c * c * l2, big,
+                         c * s * (l1 - l2), 0.0, 0.0};
+    double e[3];
+    sym3_eigenvalues(t, e);
+    EXPECT_NEAR(e[0] / l1, 1.0, 1e-12);
+    EXPECT_NEAR(e[1] / big, 1.0, 1e-12);
+    EXPECT_NEAR(e[2] / l2, 1.0, 1e-12);
+  }
 }
 
 TEST(DamageStrain, HandMadeStress)
