@@ -9,7 +9,7 @@
 #
 # RUNS lists nx:v0 pairs; NP is the number of MPI ranks per run. Runs whose
 # final dump exists are not repeated (delete OUT to start over). Wall time on
-# 2 cores: 100x25 ~1 min, 200x50 ~5 min, 400x100 ~40 min per velocity.
+# one rank (measured): 100x25 ~25 s, 200x50 ~4 min, 400x100 ~30-35 min per velocity.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$ROOT/scripts/setup.sh"
