@@ -9,7 +9,7 @@
 #
 # NRS lists the radial resolutions, STRAIN the damage strain measure (stress,
 # the seed's eq. 2, or pseudoplastic), NP the MPI ranks per run. Runs whose final
-# dump exists are not repeated. Wall time on 2 cores: nr = 100 ~1 min, nr = 200 ~6 min.
+# dump exists are not repeated. Wall time on 2 ranks: nr = 100 ~20 s, nr = 200 ~3 min.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$ROOT/scripts/setup.sh"
