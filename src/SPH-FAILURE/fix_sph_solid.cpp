@@ -452,20 +452,31 @@ void FixSPHSolid::eos_state(int i, double &p_eff, double &cs) const
   if (p_eff < 0.0) p_eff *= 1.0 - damage[i];
 }
 
-double FixSPHSolid::shear_modulus_of(int i, double p_raw) const
+// G and Y of local atom i at its current state with the undamaged pressure
+// p_raw; both 0 for fluids and atoms without a material
+void FixSPHSolid::moduli_of(int i, double p_raw, double &G, double &Y) const
 {
   const auto *mat = pair->material_of_type(atom->type[i]);
-  if (!mat || mat->strength->is_fluid()) return 0.0;
-  return mat->strength->shear_modulus(
-      mat->strength_state(rho[i], energy[i], p_raw, eps_p[i], eps_p_rate[i]));
+  if (!mat || mat->strength->is_fluid()) {
+    G = Y = 0.0;
+    return;
+  }
+  mat->strength->moduli(mat->strength_state(rho[i], energy[i], p_raw, eps_p[i], eps_p_rate[i]),
+                        G, Y);
+}
+
+double FixSPHSolid::shear_modulus_of(int i, double p_raw) const
+{
+  double G, Y;
+  moduli_of(i, p_raw, G, Y);
+  return G;
 }
 
 double FixSPHSolid::yield_stress_of(int i, double p_raw) const
 {
-  const auto *mat = pair->material_of_type(atom->type[i]);
-  if (!mat || mat->strength->is_fluid()) return 0.0;
-  return mat->strength->yield_stress(
-      mat->strength_state(rho[i], energy[i], p_raw, eps_p[i], eps_p_rate[i]));
+  double G, Y;
+  moduli_of(i, p_raw, G, Y);
+  return Y;
 }
 
 double FixSPHSolid::temperature_of(int i) const
@@ -496,14 +507,7 @@ void FixSPHSolid::refresh_derived()
     // G and Y of the force-evaluation state: G for the Jaumann rate, Y for
     // the radial returns of the corrector and the next predictor (one
     // strength evaluation per atom and step)
-    const auto *mat = pair->material_of_type(type[i]);
-    if (!mat || mat->strength->is_fluid()) {
-      shear[i] = yield_cache[i] = 0.0;
-    } else {
-      mat->strength->moduli(
-          mat->strength_state(rho[i], energy[i], p_raw, eps_p[i], eps_p_rate[i]), shear[i],
-          yield_cache[i]);
-    }
+    moduli_of(i, p_raw, shear[i], yield_cache[i]);
     const double intact = 1.0 - damage[i];
     for (int k = 0; k < 6; k++) sigma[i][k] = intact * stress[i][k];
     for (int k = 0; k < 3; k++) sigma[i][k] -= pressure[i];

@@ -69,6 +69,7 @@ class FixSPHSolid : public Fix {
   // effective pressure (negative pressure scaled by 1 - D) and sound speed
   // of local atom i from its current state; also used for output
   void eos_state(int i, double &p_eff, double &cs) const;
+  void moduli_of(int i, double p_raw, double &G, double &Y) const;
   double shear_modulus_of(int i, double p_raw) const;
   double yield_stress_of(int i, double p_raw) const;
   double temperature_of(int i) const;
