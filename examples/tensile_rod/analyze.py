@@ -18,7 +18,8 @@ import numpy as np
 
 from sphfailure.analytic import grady_kipp_size
 from sphfailure.dumps import LammpsDump
-from sphfailure.fragments import cumulative_mass_distribution, fragment_table
+from sphfailure.fragments import (cumulative_mass_distribution, fragment_linear_size,
+                                  fragment_table, mass_weighted_mean)
 from sphfailure.plots import plot_mass_distributions, scatter_frame
 
 # SS304 (potentials/steinberg1996.sphmat): rho0, C0, G0; Weibull k, m
@@ -48,9 +49,13 @@ def analyse_run(prefix, v0, figdir):
     total = mass.sum()
     failed = mass[frag == 0]
     masses, cdf = cumulative_mass_distribution(table.mass, failed, total)
-    major = table.mass[table.mass >= MAJOR_FRACTION * total]
-    # 2-D masses are per unit depth: a fragment's length along the rod
-    lengths = major / (RHO0 * ROD_WIDTH)
+    major = table.mass >= MAJOR_FRACTION * total
+    # 2-D masses are per unit depth: the reference area of a fragment is m / rho0.
+    # Its linear size is sqrt(area), or the length of a full-width piece when it
+    # is larger than a W x W square (fragment_linear_size).
+    sizes = fragment_linear_size(table.mass / RHO0, dimension=2, width=ROD_WIDTH)
+    # the earlier measure, for comparison: every piece taken as spanning the rod
+    full_width = table.mass[major] / (RHO0 * ROD_WIDTH)
     scatter_frame(frame, color="rho", output=os.path.join(figdir, f"{name}_density.png"),
                   title=f"{name}: mass density (kg/m^3), t = {frame.time * 1e6 if frame.time else 0:.0f} us")
     scatter_frame(frame, color="damage", vmin=0.0, vmax=1.0,
@@ -71,8 +76,11 @@ def analyse_run(prefix, v0, figdir):
         "run": name,
         "v0": v0,
         "fragments": int(len(table.mass)),
-        "major_fragments": int(len(major)),
-        "major_mean_length_cm": float(np.mean(lengths) * 100) if len(major) else None,
+        "major_fragments": int(major.sum()),
+        "mass_weighted_size_cm": (float(mass_weighted_mean(sizes, table.mass) * 100)
+                                  if len(sizes) else None),
+        "major_mean_size_cm": float(np.mean(sizes[major]) * 100) if major.any() else None,
+        "full_width_mean_length_cm": float(np.mean(full_width) * 100) if major.any() else None,
         "grady_kipp_length_cm": float(grady_kipp(v0) * 100),
         "failed_mass_fraction": float(failed.sum() / total),
     }

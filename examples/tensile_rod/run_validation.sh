@@ -6,8 +6,11 @@
 #
 #   bash examples/tensile_rod/run_validation.sh            # all runs
 #   RUNS="100:10 200:10" NP=2 bash examples/tensile_rod/run_validation.sh
+#   RUNS="200:10:1 200:10:2 800:100:4242:200" bash examples/tensile_rod/run_validation.sh
 #
-# RUNS lists nx:v0 pairs; NP is the number of MPI ranks per run. Runs whose
+# RUNS lists nx:v0[:seed[:tend_us]] entries (seed 4242 and 500 us by default; a
+# run with another seed is named rod_<nx>x<ny>_v<v0>_s<seed>, and validate.py
+# reports such runs as flaw-seed ensembles); NP is the number of MPI ranks per run. Runs whose
 # final dump exists are not repeated (delete OUT to start over). Wall time on
 # one rank (measured): 100x25 ~25 s, 200x50 ~4 min, 400x100 ~30-35 min per velocity.
 set -euo pipefail
@@ -19,9 +22,11 @@ OUT="${OUT:-$ROOT/out/tensile_rod_validation}"
 mkdir -p "$OUT"
 cd "$ROOT/examples/tensile_rod"
 for run in $RUNS; do
-  nx="${run%%:*}"
-  v0="${run##*:}"
+  IFS=: read -r nx v0 seed tend_us <<< "$run"
+  seed="${seed:-4242}"
+  tend_us="${tend_us:-500}"
   name="rod_${nx}x$((nx / 4))_v${v0}"
+  [ "$seed" = 4242 ] || name="${name}_s${seed}"
   if [ -s "$OUT/$name.final.dump" ]; then
     echo "validation: $name done before, kept"
     continue
@@ -29,7 +34,7 @@ for run in $RUNS; do
   echo "validation: $name on $NP ranks ($(date +%H:%M:%S))"
   start=$(date +%s)
   "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.tensile_rod -var nx "$nx" -var v0 "$v0" \
-    -var out "$OUT/$name" -log "$OUT/$name.log" -screen none
+    -var seed "$seed" -var tend "${tend_us}e-6" -var out "$OUT/$name" -log "$OUT/$name.log" -screen none
   echo "$(( $(date +%s) - start )) $NP" > "$OUT/$name.wall_s"
   grep -E "^TENSILE_ROD" "$OUT/$name.log" || true
 done

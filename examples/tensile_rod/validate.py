@@ -2,16 +2,23 @@
 
     python validate.py OUT [--results results]
 
-OUT holds the runs rod_<nx>x<ny>_v<v0>.final.dump (and .dump, .log,
-.wall_s) of run_validation.sh. For every run this writes the figures of
-analyze.py into OUT/figures; then, per velocity, one plot of the cumulative
-fragment-mass distributions of all resolutions with the Grady-Kipp size
-marked (results/mass_distribution_v<v0>.png), and the table of the checks
+OUT holds the runs rod_<nx>x<ny>_v<v0>[_s<seed>].final.dump (and .dump, .log,
+.wall_s) of run_validation.sh; runs without _s<seed> use the seed 4242.
+For every run this writes the figures of analyze.py into OUT/figures; then,
+per velocity, one plot of the cumulative fragment-mass distributions of all
+resolutions (seed 4242) with the Grady-Kipp size marked
+(results/mass_distribution_v<v0>.png), and the table of the checks
 (results/validation.md, results/validation.json):
 
-* few major fragments at 10 m/s (the seed saw 2-3), clearly more at 100 m/s;
-* the mean length of the major fragments (>= 5 % of the rod's mass) within a
-  factor 1.5 of the Grady-Kipp most probable size, at both rates;
+* few major fragments (>= 5 % of the rod's mass) at 10 m/s (the seed saw
+  2-3), clearly more at 100 m/s;
+* the fragment size within a factor 1.5 of the Grady-Kipp most probable size,
+  at both rates.  A fragment's linear size is sqrt(area), or its length along
+  the rod if it is larger than a W x W square (sphfailure.fragments.
+  fragment_linear_size); the size compared is the mass-weighted mean over all
+  identified fragments (no size threshold); the number mean over the major
+  fragments and the full-width length used before are listed beside it;
+* the same over several flaw seeds where they were run (mean and spread);
 * convergence of the mass distribution: the L1 distance between the
   cumulative distributions F(x) of two resolutions, x = fragment mass / rod
   mass, d_lin = int_0^1 |F_a - F_b| dx (in [0, 1]; 0 = identical), and the
@@ -32,8 +39,10 @@ import analyze  # noqa: E402  (this folder's figures and Grady-Kipp size)
 
 from sphfailure.plots import plot_mass_distributions  # noqa: E402
 
-RUN_NAME = re.compile(r"rod_(\d+)x(\d+)_v([0-9.]+)$")
-FACTOR = 1.5       # the issue's bound on mean major length / Grady-Kipp
+RUN_NAME = re.compile(r"rod_(\d+)x(\d+)_v([0-9.]+)(?:_s(\d+))?$")
+DEFAULT_SEED = 4242  # in.tensile_rod's default; the resolution study uses it
+FACTOR = 1.5       # the issue's bound on fragment size / Grady-Kipp
+END_LINE = re.compile(r"^TENSILE_ROD .*\bt=([0-9.eE+-]+)")
 LOG_RANGE = 4.0    # decades of x = m / M in the log-space distance
 
 
@@ -65,8 +74,34 @@ def find_runs(out):
         prefix = path[: -len(".final.dump")]
         m = RUN_NAME.search(os.path.basename(prefix))
         if m:
-            runs.append((float(m.group(3)), int(m.group(1)), int(m.group(2)), prefix))
+            seed = int(m.group(4)) if m.group(4) else DEFAULT_SEED
+            runs.append((float(m.group(3)), int(m.group(1)), int(m.group(2)), seed, prefix))
     return sorted(runs)
+
+
+def end_time(prefix):
+    """Simulated end time (s) from the TENSILE_ROD line of the run's log, or None."""
+    try:
+        with open(prefix + ".log") as fh:
+            for line in fh:
+                m = END_LINE.match(line)
+                if m:
+                    return float(m.group(1))
+    except OSError:
+        pass
+    return None
+
+
+def ratio(value, reference):
+    return value / reference if value else None
+
+
+def within(r):
+    return r is not None and 1.0 / FACTOR <= r <= FACTOR
+
+
+def fmt(value, spec=".2f"):
+    return "-" if value is None else format(value, spec)
 
 
 def wall_time(prefix):
@@ -94,18 +129,22 @@ def main(argv=None):
     os.makedirs(args.results, exist_ok=True)
 
     rows, curves = [], {}
-    for v0, nx, ny, prefix in runs:
+    for v0, nx, ny, seed, prefix in runs:
         res, curve = analyze.analyse_run(prefix, v0, figdir)
         secs, nranks = wall_time(prefix)
-        res.update(nx=nx, ny=ny, wall_s=secs, ranks=nranks)
+        tend = end_time(prefix)
+        res.update(nx=nx, ny=ny, seed=seed, wall_s=secs, ranks=nranks,
+                   t_end_us=tend * 1e6 if tend is not None else None)
         gk = res["grady_kipp_length_cm"]
-        mean = res["major_mean_length_cm"]
-        res["ratio_to_grady_kipp"] = mean / gk if mean else None
+        res["ratio_to_grady_kipp"] = ratio(res["mass_weighted_size_cm"], gk)
+        res["major_ratio_to_grady_kipp"] = ratio(res["major_mean_size_cm"], gk)
+        res["full_width_ratio_to_grady_kipp"] = ratio(res["full_width_mean_length_cm"], gk)
         rows.append(res)
-        curves.setdefault(v0, []).append((nx, curve))
+        if seed == DEFAULT_SEED:
+            curves.setdefault(v0, []).append((nx, curve))
         print(f"validate: {res['run']}: {res['fragments']} fragments, {res['major_fragments']} "
-              f"major, mean {mean if mean else float('nan'):.2f} cm (Grady-Kipp {gk:.2f} cm)",
-              flush=True)
+              f"major, mass-weighted size {fmt(res['mass_weighted_size_cm'])} cm "
+              f"(Grady-Kipp {gk:.2f} cm)", flush=True)
 
     distances = []
     for v0, items in sorted(curves.items()):
@@ -122,47 +161,81 @@ def main(argv=None):
             distances.append(dict(v0=v0, a=f"{na}x{na // 4}", b=f"{nb}x{nb // 4}",
                                   l1_linear=dlin, l1_log=dlog))
 
+    # several flaw seeds at one resolution and rate: mean and spread of the ratio
+    ensembles = []
+    for key in sorted({(r["v0"], r["nx"]) for r in rows}):
+        sel = [r for r in rows if (r["v0"], r["nx"]) == key]
+        if len(sel) < 2:
+            continue
+        ratios = np.array([r["ratio_to_grady_kipp"] or 0.0 for r in sel])
+        majors = np.array([r["major_fragments"] for r in sel])
+        ensembles.append(dict(v0=key[0], nx=key[1], ny=key[1] // 4, seeds=[r["seed"] for r in sel],
+                              ratio_mean=float(ratios.mean()), ratio_std=float(ratios.std(ddof=1)),
+                              ratio_min=float(ratios.min()), ratio_max=float(ratios.max()),
+                              within=int(sum(within(x) for x in ratios)),
+                              major_mean=float(majors.mean()),
+                              failed_mean=float(np.mean([r["failed_mass_fraction"] for r in sel]))))
+
+    primary = [r for r in rows if r["seed"] == DEFAULT_SEED]
     checks = []
-    for v0 in sorted(curves):
-        sel = [r for r in rows if r["v0"] == v0]
-        for r in sel:
-            ratio = r["ratio_to_grady_kipp"]
-            ok = ratio is not None and 1.0 / FACTOR <= ratio <= FACTOR
-            checks.append((f"{r['run']}: mean major length / Grady-Kipp within {FACTOR}",
-                           f"{ratio:.2f}" if ratio else "no major fragment", ok))
-    for r in rows:
+    for r in primary:
+        checks.append((f"{r['run']}: mass-weighted fragment size / Grady-Kipp within {FACTOR}",
+                       fmt(r["ratio_to_grady_kipp"]), within(r["ratio_to_grady_kipp"])))
+    for e in ensembles:
+        checks.append((f"{e['nx']}x{e['ny']}, v0 = {e['v0']:g} m/s, {len(e['seeds'])} seeds: mean "
+                       f"ratio within {FACTOR}", f"{e['ratio_mean']:.2f} +- {e['ratio_std']:.2f}",
+                       within(e["ratio_mean"])))
+    for r in primary:
         if r["v0"] == 10.0:
             checks.append((f"{r['run']}: a few major fragments (2-5)", str(r["major_fragments"]),
                            2 <= r["major_fragments"] <= 5))
-    for nx in sorted({r["nx"] for r in rows}):
-        lo = [r for r in rows if r["nx"] == nx and r["v0"] == 10.0]
-        hi = [r for r in rows if r["nx"] == nx and r["v0"] == 100.0]
+    for nx in sorted({r["nx"] for r in primary}):
+        lo = [r for r in primary if r["nx"] == nx and r["v0"] == 10.0]
+        hi = [r for r in primary if r["nx"] == nx and r["v0"] == 100.0]
         if lo and hi:
             checks.append((f"{nx}x{nx // 4}: more fragments at 100 m/s than at 10 m/s",
                            f"{hi[0]['fragments']} vs {lo[0]['fragments']}",
                            hi[0]["fragments"] > lo[0]["fragments"]))
 
     lines = ["# Tensile-rod validation (examples/tensile_rod/run_validation.sh)", "",
-             "Written by `validate.py`; SS304, Weibull k = 8.8e10 m^-3, m = 2.63, seed 4242, "
-             "to 500 us. Major fragments hold at least 5 % of the rod's mass; their length is "
-             "mass / (rho0 W). Failed nodes count as individual fragments in the distributions.",
-             "", "| run | v0 (m/s) | nodes | wall (s) x ranks | fragments | major | mean major "
-             "length (cm) | Grady-Kipp (cm) | ratio | failed mass |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "Written by `validate.py`; SS304, Weibull k = 8.8e10 m^-3, m = 2.63. A fragment's "
+             "size is sqrt(m / rho0), per unit depth, or m / (rho0 W) for a piece larger than a "
+             "W x W square (W = 5 cm): the length of a piece spanning the rod. `mass-weighted` = "
+             "sum m_i s_i / sum m_i over all identified fragments; `major` = number mean over the "
+             "fragments of at least 5 % of the rod's mass; `full width` = the number mean of m / "
+             "(rho0 W) over the major fragments (every piece taken to span the rod). Ratios are to "
+             "the Grady-Kipp size. Failed nodes count as individual fragments in the "
+             "distributions.", "",
+             "| run | seed | t end (us) | wall (s) x ranks | fragments | major | failed mass | "
+             "Grady-Kipp (cm) | mass-weighted (cm) | ratio | major mean (cm) | ratio | "
+             "full width (cm) | ratio |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        mean = r["major_mean_length_cm"]
         wall = f"{r['wall_s']} x {r['ranks']}" if r["wall_s"] is not None else "-"
-        ratio_text = f"{r['ratio_to_grady_kipp']:.2f}" if mean else "-"
-        mean_text = f"{mean:.2f}" if mean else "-"
-        lines.append(f"| {r['run']} | {r['v0']:g} | {r['nx'] * r['ny']} | {wall} | "
+        lines.append(f"| {r['run']} | {r['seed']} | {fmt(r['t_end_us'], '.0f')} | {wall} | "
                      f"{r['fragments']} | {r['major_fragments']} | "
-                     f"{mean_text} | {r['grady_kipp_length_cm']:.2f} | "
-                     f"{ratio_text} | "
-                     f"{100 * r['failed_mass_fraction']:.1f} % |")
-    lines += ["", "## Convergence of the cumulative mass distribution", "",
+                     f"{100 * r['failed_mass_fraction']:.1f} % | {r['grady_kipp_length_cm']:.2f} | "
+                     f"{fmt(r['mass_weighted_size_cm'])} | {fmt(r['ratio_to_grady_kipp'])} | "
+                     f"{fmt(r['major_mean_size_cm'])} | {fmt(r['major_ratio_to_grady_kipp'])} | "
+                     f"{fmt(r['full_width_mean_length_cm'])} | "
+                     f"{fmt(r['full_width_ratio_to_grady_kipp'])} |")
+    if ensembles:
+        lines += ["", "## Flaw-seed ensembles", "",
+                  "The same run with different `seed` values (the flaw seeding); ratio = "
+                  "mass-weighted size / Grady-Kipp, mean +- sample standard deviation.", "",
+                  "| v0 (m/s) | nodes | seeds | ratio | min - max | within 1.5 | mean major | "
+                  "mean failed mass |", "|---|---|---|---|---|---|---|---|"]
+        for e in ensembles:
+            lines.append(f"| {e['v0']:g} | {e['nx']}x{e['ny']} | {len(e['seeds'])} | "
+                         f"{e['ratio_mean']:.2f} +- {e['ratio_std']:.2f} | "
+                         f"{e['ratio_min']:.2f} - {e['ratio_max']:.2f} | "
+                         f"{e['within']} of {len(e['seeds'])} | {e['major_mean']:.1f} | "
+                         f"{100 * e['failed_mean']:.1f} % |")
+    lines += ["", "## Convergence of the cumulative mass distribution (seed 4242)", "",
               "L1 distance between the cumulative distributions F(x), x = fragment mass / rod "
               "mass: `linear` = int_0^1 |F_a - F_b| dx, `log` = int |F_a - F_b| dlog10(x) over "
-              "[1e-4, 1] / 4. Both lie in [0, 1]; 0 means identical curves.", "",
+              "[1e-4, 1] / 4. Both lie in [0, 1]; 0 means identical curves. Runs that end at "
+              "different times (t end) are compared as they are.", "",
               "| v0 (m/s) | a | b | L1 linear | L1 log |", "|---|---|---|---|---|"]
     for d in distances:
         lines.append(f"| {d['v0']:g} | {d['a']} | {d['b']} | {d['l1_linear']:.3f} | "
@@ -174,7 +247,7 @@ def main(argv=None):
     with open(os.path.join(args.results, "validation.md"), "w") as fh:
         fh.write(text)
     with open(os.path.join(args.results, "validation.json"), "w") as fh:
-        json.dump(dict(runs=rows, distances=distances,
+        json.dump(dict(runs=rows, distances=distances, ensembles=ensembles,
                        checks=[dict(check=n, value=v, ok=bool(o)) for n, v, o in checks]),
                   fh, indent=2)
     print(text)

@@ -26,6 +26,8 @@ Main entry points:
 * :func:`analyse_frame` -- both from a :class:`~sphfailure.dumps.Frame`;
 * :func:`cumulative_mass_distribution` -- Owen's cumulative fragment mass
   distribution, failed nodes counted as individual fragments;
+* :func:`fragment_linear_size`, :func:`mass_weighted_mean` -- fragment sizes
+  to compare with the Grady-Kipp most probable size;
 * :func:`probe_velocity`, :func:`probe_histories` -- VISAR-like mean radial
   velocity of the outer surface of an expanding tube.
 """
@@ -53,6 +55,8 @@ __all__ = [
     "fragment_table",
     "analyse_frame",
     "cumulative_mass_distribution",
+    "fragment_linear_size",
+    "mass_weighted_mean",
     "probe_velocity",
     "ProbeHistory",
     "probe_histories",
@@ -457,6 +461,53 @@ def cumulative_mass_distribution(fragment_masses, failed_masses=(), total_mass=N
     # last index of each distinct mass value
     last = np.flatnonzero(np.append(masses[1:] != masses[:-1], True))
     return masses[last], csum[last] / total
+
+
+# --------------------------------------------------------------------------
+# Fragment sizes
+# --------------------------------------------------------------------------
+
+def fragment_linear_size(volumes, dimension=3, width=None):
+    """Linear size of fragments from their volumes (areas in 2-D).
+
+    The Grady-Kipp size L (Grady & Kipp 1980; Owen 2005 eq. 7) is the linear
+    dimension of a fragment: a fragment of a body much wider than L has a
+    volume of order L^d.  A fragment of a bar of width ``width`` that is
+    longer than the bar is wide spans the bar, and its size is then the
+    spacing of the cracks along the bar, volume / width^(d-1).  So
+
+        s = V^(1/d)                 if V < width^d   (or width is None),
+        s = V / width^(d-1)         otherwise,
+
+    which is continuous at V = width^d.  ``volumes`` are per unit depth in
+    2-D (areas).  Returns an array of sizes, same shape as ``volumes``.
+    """
+    if dimension not in (1, 2, 3):
+        raise ValueError(f"dimension must be 1, 2 or 3, not {dimension!r}")
+    v = np.asarray(volumes, dtype=float)
+    if np.any(v < 0) or not np.all(np.isfinite(v)):
+        raise ValueError("fragment volumes must be finite and >= 0")
+    compact = v ** (1.0 / dimension)
+    if width is None or dimension == 1:
+        return compact
+    if not width > 0:
+        raise ValueError(f"width must be > 0, not {width!r}")
+    slab = v / width ** (dimension - 1)
+    return np.where(v < width ** dimension, compact, slab)
+
+
+def mass_weighted_mean(values, masses):
+    """Mass-weighted mean sum(m_i v_i) / sum(m_i): the mean over the material
+    of the value of the fragment each piece of mass belongs to (insensitive
+    to small chips, no size threshold needed).  NaN when there is no mass."""
+    v = np.asarray(values, dtype=float)
+    m = np.asarray(masses, dtype=float)
+    if v.shape != m.shape:
+        raise ValueError(f"values and masses differ in shape: {v.shape} vs {m.shape}")
+    if np.any(m < 0):
+        raise ValueError("masses must be >= 0")
+    total = m.sum()
+    return float((m * v).sum() / total) if total > 0 else float("nan")
 
 
 # --------------------------------------------------------------------------

@@ -4,6 +4,7 @@ Synthetic dumps with known fragments are generated in tmp_path; the helpers
 ``write_dump``, ``three_blocks`` and ``tube`` are also used by test_cli.py.
 """
 
+import math
 import os
 import warnings
 
@@ -455,6 +456,40 @@ def test_cumulative_mass_distribution():
     for q in (10, 300, 650):
         assert F[q] == pytest.approx(np.concatenate([masses, failed])[
             np.concatenate([masses, failed]) <= m[q]].sum() / (masses.sum() + failed.sum()))
+
+
+def test_fragment_linear_size():
+    # 2-D, bar 5 wide: a 3 x 3 piece is 3 across; a 12 x 5 slab spans the bar
+    # and its size is its length 12; at the crossover (5 x 5) both give 5
+    s = fragments.fragment_linear_size([9.0, 60.0, 25.0, 0.0], dimension=2, width=5.0)
+    assert np.allclose(s, [3.0, 12.0, 5.0, 0.0])
+    # 3-D, square bar 2 x 2: a 1 x 1 x 1 cube and a 2 x 2 x 7 slab
+    s = fragments.fragment_linear_size([1.0, 28.0], dimension=3, width=2.0)
+    assert np.allclose(s, [1.0, 7.0])
+    # no width: V^(1/d) throughout; 1-D: the length itself
+    assert np.allclose(fragments.fragment_linear_size([8.0, 27.0]), [2.0, 3.0])
+    assert np.allclose(fragments.fragment_linear_size([4.0], dimension=1, width=9.0), [4.0])
+    # continuous and increasing across the crossover
+    v = np.linspace(20.0, 30.0, 101)
+    s = fragments.fragment_linear_size(v, dimension=2, width=5.0)
+    assert np.all(np.diff(s) > 0) and np.max(np.abs(np.diff(s))) < 0.03
+    for bad in ({"dimension": 4}, {"dimension": 2, "width": -1.0}):
+        with pytest.raises(ValueError):
+            fragments.fragment_linear_size([1.0], **bad)
+    with pytest.raises(ValueError):
+        fragments.fragment_linear_size([-1.0], dimension=2)
+
+
+def test_mass_weighted_mean():
+    # pieces of mass 1, 1, 2 with sizes 1, 3, 6: (1 + 3 + 12) / 4
+    assert fragments.mass_weighted_mean([1.0, 3.0, 6.0], [1.0, 1.0, 2.0]) == pytest.approx(4.0)
+    # a chip of negligible mass does not move it; the number mean would halve
+    assert fragments.mass_weighted_mean([10.0, 0.01], [1.0, 1e-9]) == pytest.approx(10.0)
+    assert math.isnan(fragments.mass_weighted_mean([], []))
+    with pytest.raises(ValueError):
+        fragments.mass_weighted_mean([1.0, 2.0], [1.0])
+    with pytest.raises(ValueError):
+        fragments.mass_weighted_mean([1.0], [-1.0])
 
 
 def test_table_mass_distribution_and_csv(tmp_path):
