@@ -36,6 +36,14 @@ def grady_kipp(v0):
     return grady_kipp_size(0.4 * c_l, WEIBULL_K, WEIBULL_M, 2.0 * v0 / ROD_LENGTH)
 
 
+def grady_kipp_mass(v0):
+    """Mass (per unit depth) of a fragment of the Grady-Kipp size: a full-width
+    piece of length L when L >= W, an L x L block otherwise (the inverse of
+    fragment_linear_size)."""
+    size = grady_kipp(v0)
+    return RHO0 * size * min(size, ROD_WIDTH)
+
+
 def analyse_run(prefix, v0, figdir):
     final = LammpsDump(prefix + ".final.dump", backend="numpy")
     frame = final[len(final) - 1]
@@ -102,10 +110,8 @@ def main(argv=None):
         curves.append(curve)
         print(json.dumps(res))
     gk = grady_kipp(args.v0)
-    # Grady-Kipp length as a fragment mass fraction: L / L_rod of the rod's mass
-    # the Grady-Kipp length as a mass: a full-width piece of the rod, per unit depth
     plot_mass_distributions(curves, os.path.join(figdir, "mass_distribution.png"),
-                            marker=gk * ROD_WIDTH * RHO0, normalise=True,
+                            marker=grady_kipp_mass(args.v0), normalise=True,
                             marker_label=f"Grady-Kipp L = {gk * 100:.1f} cm",
                             xlabel="fragment mass / rod mass",
                             title=f"Cumulative fragment mass, v0 = {args.v0:g} m/s")

@@ -152,7 +152,7 @@ def main(argv=None):
         gk = analyze.grady_kipp(v0)
         plot_mass_distributions([c for _, c in items],
                                 os.path.join(args.results, f"mass_distribution_v{v0:g}.png"),
-                                marker=gk * analyze.ROD_WIDTH * analyze.RHO0, normalise=True,
+                                marker=analyze.grady_kipp_mass(v0), normalise=True,
                                 marker_label=f"Grady-Kipp L = {gk * 100:.1f} cm",
                                 xlabel="fragment mass / rod mass",
                                 title=f"Tensile rod, cumulative fragment mass, v0 = {v0:g} m/s")
