@@ -9,8 +9,9 @@
 #   RUNS="200:10:1 200:10:2 800:100:4242:200" bash examples/tensile_rod/run_validation.sh
 #
 # RUNS lists nx:v0[:seed[:tend_us]] entries (seed 4242 and 500 us by default; a
-# run with another seed is named rod_<nx>x<ny>_v<v0>_s<seed>, and validate.py
-# reports such runs as flaw-seed ensembles); NP is the number of MPI ranks per run. Runs whose
+# run with another seed or end time is named rod_<nx>x<ny>_v<v0>[_s<seed>][_t<tend_us>],
+# and validate.py reports runs with other seeds as flaw-seed ensembles); NP is the
+# number of MPI ranks per run. Runs whose
 # final dump exists are not repeated (delete OUT to start over). Wall time on
 # one rank (measured): 100x25 ~25 s, 200x50 ~4 min, 400x100 ~30-35 min per velocity.
 set -euo pipefail
@@ -22,11 +23,19 @@ OUT="${OUT:-$ROOT/out/tensile_rod_validation}"
 mkdir -p "$OUT"
 cd "$ROOT/examples/tensile_rod"
 for run in $RUNS; do
-  IFS=: read -r nx v0 seed tend_us <<< "$run"
+  IFS=: read -r nx v0 seed tend_us extra <<< "$run"
   seed="${seed:-4242}"
   tend_us="${tend_us:-500}"
+  if [ -n "$extra" ] || ! [[ "$nx" =~ ^[1-9][0-9]*$ && "$seed" =~ ^[1-9][0-9]*$ &&
+                              "$tend_us" =~ ^[1-9][0-9]*$ && "$v0" =~ ^[0-9.]+$ ]]; then
+    echo "validation: bad RUNS entry '$run': expected nx:v0[:seed[:tend_us]] with integer" \
+         "nx, seed and tend_us (e.g. 200:10 or 800:100:4242:200)" >&2
+    exit 1
+  fi
+  # the name says what differs from the seed's set-up: _s<seed>, _t<end time in us>
   name="rod_${nx}x$((nx / 4))_v${v0}"
   [ "$seed" = 4242 ] || name="${name}_s${seed}"
+  [ "$tend_us" = 500 ] || name="${name}_t${tend_us}"
   if [ -s "$OUT/$name.final.dump" ]; then
     echo "validation: $name done before, kept"
     continue

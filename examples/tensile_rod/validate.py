@@ -2,8 +2,9 @@
 
     python validate.py OUT [--results results]
 
-OUT holds the runs rod_<nx>x<ny>_v<v0>[_s<seed>].final.dump (and .dump, .log,
-.wall_s) of run_validation.sh; runs without _s<seed> use the seed 4242.
+OUT holds the runs rod_<nx>x<ny>_v<v0>[_s<seed>][_t<tend_us>].final.dump (and
+.dump, .log, .wall_s) of run_validation.sh; runs without _s<seed> use the seed
+4242, runs without _t<tend_us> end at 500 us.
 For every run this writes the figures of analyze.py into OUT/figures; then,
 per velocity, one plot of the cumulative fragment-mass distributions of all
 resolutions (seed 4242) with the Grady-Kipp size marked
@@ -39,8 +40,9 @@ import analyze  # noqa: E402  (this folder's figures and Grady-Kipp size)
 
 from sphfailure.plots import plot_mass_distributions  # noqa: E402
 
-RUN_NAME = re.compile(r"rod_(\d+)x(\d+)_v([0-9.]+)(?:_s(\d+))?$")
+RUN_NAME = re.compile(r"rod_(\d+)x(\d+)_v([0-9.]+)(?:_s(\d+))?(?:_t(\d+))?$")
 DEFAULT_SEED = 4242  # in.tensile_rod's default; the resolution study uses it
+DEFAULT_END_US = 500  # the seed's end time (us), in.tensile_rod's default
 FACTOR = 1.5       # the issue's bound on fragment size / Grady-Kipp
 END_LINE = re.compile(r"^TENSILE_ROD .*\bt=([0-9.eE+-]+)")
 LOG_RANGE = 4.0    # decades of x = m / M in the log-space distance
@@ -75,7 +77,8 @@ def find_runs(out):
         m = RUN_NAME.search(os.path.basename(prefix))
         if m:
             seed = int(m.group(4)) if m.group(4) else DEFAULT_SEED
-            runs.append((float(m.group(3)), int(m.group(1)), int(m.group(2)), seed, prefix))
+            tag = int(m.group(5)) if m.group(5) else DEFAULT_END_US
+            runs.append((float(m.group(3)), int(m.group(1)), int(m.group(2)), seed, tag, prefix))
     return sorted(runs)
 
 
@@ -93,7 +96,8 @@ def end_time(prefix):
 
 
 def ratio(value, reference):
-    return value / reference if value else None
+    """value / reference, None for a missing or non-finite value."""
+    return value / reference if value is not None and np.isfinite(value) else None
 
 
 def within(r):
@@ -129,11 +133,11 @@ def main(argv=None):
     os.makedirs(args.results, exist_ok=True)
 
     rows, curves = [], {}
-    for v0, nx, ny, seed, prefix in runs:
+    for v0, nx, ny, seed, tag, prefix in runs:
         res, curve = analyze.analyse_run(prefix, v0, figdir)
         secs, nranks = wall_time(prefix)
         tend = end_time(prefix)
-        res.update(nx=nx, ny=ny, seed=seed, wall_s=secs, ranks=nranks,
+        res.update(nx=nx, ny=ny, seed=seed, t_end_tag=tag, wall_s=secs, ranks=nranks,
                    t_end_us=tend * 1e6 if tend is not None else None)
         gk = res["grady_kipp_length_cm"]
         res["ratio_to_grady_kipp"] = ratio(res["mass_weighted_size_cm"], gk)
@@ -163,8 +167,9 @@ def main(argv=None):
 
     # several flaw seeds at one resolution and rate: mean and spread of the ratio
     ensembles = []
-    for key in sorted({(r["v0"], r["nx"]) for r in rows}):
-        sel = [r for r in rows if (r["v0"], r["nx"]) == key]
+    # (runs with the same end time only; a run without fragments counts as size 0)
+    for key in sorted({(r["v0"], r["nx"], r["t_end_tag"]) for r in rows}):
+        sel = [r for r in rows if (r["v0"], r["nx"], r["t_end_tag"]) == key]
         if len(sel) < 2:
             continue
         ratios = np.array([r["ratio_to_grady_kipp"] or 0.0 for r in sel])
@@ -222,7 +227,8 @@ def main(argv=None):
     if ensembles:
         lines += ["", "## Flaw-seed ensembles", "",
                   "The same run with different `seed` values (the flaw seeding); ratio = "
-                  "mass-weighted size / Grady-Kipp, mean +- sample standard deviation.", "",
+                  "mass-weighted size / Grady-Kipp, mean +- sample standard deviation (a run "
+                  "without fragments would count as 0).", "",
                   "| v0 (m/s) | nodes | seeds | ratio | min - max | within 1.5 | mean major | "
                   "mean failed mass |", "|---|---|---|---|---|---|---|---|"]
         for e in ensembles:

@@ -487,11 +487,11 @@ def fragment_linear_size(volumes, dimension=3, width=None):
     v = np.asarray(volumes, dtype=float)
     if np.any(v < 0) or not np.all(np.isfinite(v)):
         raise ValueError("fragment volumes must be finite and >= 0")
+    if width is not None and not width > 0:
+        raise ValueError(f"width must be > 0, not {width!r}")
     compact = v ** (1.0 / dimension)
     if width is None or dimension == 1:
         return compact
-    if not width > 0:
-        raise ValueError(f"width must be > 0, not {width!r}")
     slab = v / width ** (dimension - 1)
     return np.where(v < width ** dimension, compact, slab)
 

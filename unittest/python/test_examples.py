@@ -100,7 +100,6 @@ def test_tensile_disk_validate_step(tmp_path):
     checks = {c["check"]: c["ok"] for c in report["checks"]}
     assert checks["disk_nr100_stress: outer region turns around by 25 us (min v_out <= 0)"]
     # many fragments; the largest (the outer ring) holds a good part of the mass
-    assert pp["fragments"] > 20
     assert pp["fragments"] > 20 and stress["fragments"] < pp["fragments"]
     assert 0.3 < pp["largest_fragment_fraction"] < 0.9
     assert (results / "vr_outer.png").exists() and (results / "mass_distribution.png").exists()

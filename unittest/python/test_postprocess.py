@@ -473,7 +473,7 @@ def test_fragment_linear_size():
     v = np.linspace(20.0, 30.0, 101)
     s = fragments.fragment_linear_size(v, dimension=2, width=5.0)
     assert np.all(np.diff(s) > 0) and np.max(np.abs(np.diff(s))) < 0.03
-    for bad in ({"dimension": 4}, {"dimension": 2, "width": -1.0}):
+    for bad in ({"dimension": 4}, {"dimension": 2, "width": -1.0}, {"dimension": 1, "width": 0.0}):
         with pytest.raises(ValueError):
             fragments.fragment_linear_size([1.0], **bad)
     with pytest.raises(ValueError):

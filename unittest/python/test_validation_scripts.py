@@ -53,6 +53,8 @@ def test_run_names_are_parsed():
     m = rod.RUN_NAME.search("out/rod_200x50_v100_s17")
     assert m and (m.group(1), m.group(3), m.group(4)) == ("200", "100", "17")
     assert not rod.RUN_NAME.search("rod_200x50_v100_s17.old")
+    m = rod.RUN_NAME.search("rod_800x200_v100_t200")
+    assert m and (m.group(1), m.group(4), m.group(5)) == ("800", None, "200")
     disk = load("tensile_disk")
     m = disk.RUN_NAME.search("disk_nr200_pseudoplastic")
     assert m and (m.group(1), m.group(2)) == ("200", "pseudoplastic")
@@ -64,6 +66,7 @@ def test_rod_ratio_bounds_and_end_time(tmp_path):
     assert rod.within(1.5) and rod.within(1 / 1.5) and rod.within(1.0)
     assert not rod.within(1.51) and not rod.within(0.66) and not rod.within(None)
     assert rod.ratio(None, 2.0) is None and rod.ratio(3.0, 2.0) == 1.5
+    assert rod.ratio(float("nan"), 2.0) is None and rod.ratio(0.0, 2.0) == 0.0
     log = tmp_path / "rod_100x25_v10.log"
     log.write_text("Step Time\nTENSILE_ROD nx=100 v0=10 t=0.000200004 fragments=3 converted=4\n")
     assert rod.end_time(str(tmp_path / "rod_100x25_v10")) == pytest.approx(2.00004e-4)
