@@ -66,6 +66,7 @@ static void plugin_location_anchor() {}
 PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), eta_max(0.0), state(nullptr), nmax_art(0), artstress(nullptr), spacing(nullptr),
     nmax_rk(0), rk_moments(nullptr), rk_corr(nullptr), rk_msize(0), rk_csize(0),
+    rk_volume(nullptr), rk_invmass(nullptr), rk_pair_kernel(nullptr), nmax_rk_pairs(0),
     pair_comm(COMM_FRAGMENT)
 {
   single_enable = 0;
@@ -104,6 +105,9 @@ PairSPHSolid::~PairSPHSolid()
   memory->destroy(spacing);
   memory->destroy(rk_moments);
   memory->destroy(rk_corr);
+  memory->destroy(rk_volume);
+  memory->destroy(rk_invmass);
+  memory->destroy(rk_pair_kernel);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -854,6 +858,19 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     memory->destroy(rk_corr);
     memory->create(rk_moments, nmax_rk, rk_msize, "pair:rk_moments");
     memory->create(rk_corr, nmax_rk, rk_csize, "pair:rk_corr");
+    memory->destroy(rk_volume);
+    memory->destroy(rk_invmass);
+    memory->create(rk_volume, nmax_rk, "pair:rk_volume");
+    memory->create(rk_invmass, nmax_rk, "pair:rk_invmass");
+  }
+  {
+    bigint npairs = 0;
+    for (int ii = 0; ii < list->inum; ii++) npairs += list->numneigh[list->ilist[ii]];
+    if (npairs > nmax_rk_pairs) {
+      nmax_rk_pairs = npairs + npairs / 8;
+      memory->destroy(rk_pair_kernel);
+      memory->create(rk_pair_kernel, 2 * nmax_rk_pairs, "pair:rk_pair_kernel");
+    }
   }
   double **x = atom->x;
   const double *rmass = atom->rmass;
@@ -870,44 +887,68 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
   const double origin[3] = {0.0, 0.0, 0.0};
   auto hpow = [](double invh) { return DIM == 3 ? invh * invh * invh : invh * invh; };
 
-  for (int i = 0; i < nall; i++)
+  for (int i = 0; i < nall; i++) {
     for (int c = 0; c < rk_msize; c++) rk_moments[i][c] = 0.0;
+    const double mi = rmass ? rmass[i] : mass[type[i]];
+    rk_volume[i] = mi / rho[i];
+    rk_invmass[i] = 1.0 / mi;
+  }
+  const double *vol = rk_volume;
   for (int i = 0; i < nlocal; i++) {
     if (t2m[type[i]] < 0) continue;
-    const double Vi = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
-    Moments::add(rk_moments[i], Vi, origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0), origin);
+    Moments::add(rk_moments[i], vol[i], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0), origin);
   }
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  double *pair_kernel = rk_pair_kernel;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    if (t2m[type[i]] < 0) continue;
-    const double Vi = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
-    double *mi = rk_moments[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    double *pk = pair_kernel;
+    pair_kernel += 2 * jnum;
+    if (t2m[type[i]] < 0) {
+      for (int jj = 0; jj < jnum; jj++) pk[2 * jj] = -1.0;
+      continue;
+    }
+    const double *xi = x[i];
+    const double hi = h[i];
+    // the kernel of every pair first, in a loop without branches whose
+    // iterations are independent: the square root, divisions and kernel
+    // polynomials of several pairs are then in flight at once
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (t2m[type[j]] < 0) continue;
-      if (frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) continue;
-      double d[3], g[3];
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) {
-        d[a] = x[i][a] - x[j][a];
-        rsq += d[a] * d[a];
+        const double da = xi[a] - x[j][a];
+        rsq += da * da;
       }
-      const double hij = 0.5 * (h[i] + h[j]);
-      if (rsq >= eta2 * hij * hij) continue;
+      const double hij = 0.5 * (hi + h[j]);
       const double invh = 1.0 / hij;
       const double r = std::sqrt(rsq);
-      const double W = sigma_d * hpow(invh) * shape.f(r * invh);
-      const double gw = (r > 0.0) ? sigma_d * hpow(invh) * invh * shape.df(r * invh) / r : 0.0;
-      for (int a = 0; a < DIM; a++) g[a] = gw * d[a];
-      const double Vj = (rmass ? rmass[j] : mass[type[j]]) / rho[j];
-      Moments::add_pair(mi, (NEWTON || j < nlocal) ? rk_moments[j] : nullptr, Vj, Vi, d, W, g);
+      const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
+      const double norm = sigma_d * hpow(invh);
+      const bool inside = rsq < eta2 * hij * hij && t2m[type[j]] >= 0;
+      pk[2 * jj] = inside ? norm * shape.f(r * invh) : -1.0;
+      pk[2 * jj + 1] = norm * invh * shape.df(r * invh) * inv_r;
+    }
+    const double Vi = vol[i];
+    double *mi = rk_moments[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const double W = pk[2 * jj];
+      if (W < 0.0) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      // atoms of different fragments meet only in contact, outside the moments
+      if (frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) continue;
+      double d[3], g[3];
+      for (int a = 0; a < DIM; a++) {
+        d[a] = xi[a] - x[j][a];
+        g[a] = pk[2 * jj + 1] * d[a];
+      }
+      Moments::add_pair(mi, (NEWTON || j < nlocal) ? rk_moments[j] : nullptr, vol[j], Vi, d, W, g);
     }
   }
   if (NEWTON) {
@@ -936,8 +977,6 @@ void PairSPHSolid::eval_crk(const Shape &shape)
   using Corr = RKCorrection<DIM>;
   double **x = atom->x;
   double **f = atom->f;
-  const double *rmass = atom->rmass;
-  const double *mass = atom->mass;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double *rho = state->rho;
@@ -955,7 +994,6 @@ void PairSPHSolid::eval_crk(const Shape &shape)
   const double *frag = (separate_every > 0) ? state->fragment : nullptr;
   const int *t2m = table.type_map();
   const double sigma_d = Shape::sigma(DIM);
-  const double eta2 = Shape::eta_max * Shape::eta_max;
   const double a_visc = alpha, b_visc = beta, n_art = tensile_n;
   const int n_int = (n_art == std::floor(n_art) && n_art <= 16.0) ? static_cast<int>(n_art) : 0;
   auto hpow = [](double invh) { return DIM == 3 ? invh * invh * invh : invh * invh; };
@@ -966,11 +1004,16 @@ void PairSPHSolid::eval_crk(const Shape &shape)
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
+  const double *vol = rk_volume, *invmass = rk_invmass;
+  const double *pair_kernel = rk_pair_kernel;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const double *pk = pair_kernel;
+    pair_kernel += 2 * jnum;
     if (t2m[type[i]] < 0) continue;
-    const double mi = rmass ? rmass[i] : mass[type[i]];
-    const double rhoi = rho[i], Vi = mi / rhoi, ci = cs[i], hi = h[i];
+    const double rhoi = rho[i], Vi = vol[i], inv_mi = invmass[i], ci = cs[i], hi = h[i];
     const double *xi = x[i];
     const double *vi = vest[i];
     const double *si = sig[i];
@@ -979,31 +1022,25 @@ void PairSPHSolid::eval_crk(const Shape &shape)
     double Li[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double dei = 0.0, divi_contact = 0.0;
 
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
+      // W < 0: a NULL type or outside the support (moments pass)
+      const double W = pk[2 * jj], gw = pk[2 * jj + 1];
+      if (W < 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
-      if (t2m[type[j]] < 0) continue;
       double d[3] = {0.0, 0.0, 0.0}, dv[3] = {0.0, 0.0, 0.0};
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) {
         d[a] = xi[a] - x[j][a];
         rsq += d[a] * d[a];
       }
+      if (rsq == 0.0) continue;
       const double hij = 0.5 * (hi + h[j]);
-      if (rsq >= eta2 * hij * hij || rsq == 0.0) continue;
       double vdotr = 0.0;
       for (int a = 0; a < DIM; a++) {
         dv[a] = vi[a] - vest[j][a];
         vdotr += dv[a] * d[a];
       }
-      const double r = std::sqrt(rsq);
-      const double invh = 1.0 / hij;
-      const double q = r * invh;
-      const double W = sigma_d * hpow(invh) * shape.f(q);
-      const double gw = sigma_d * hpow(invh) * invh * shape.df(q) / r;
-      const double mj = rmass ? rmass[j] : mass[type[j]];
-      const double rhoj = rho[j], Vj = mj / rhoj;
+      const double rhoj = rho[j], Vj = vol[j], inv_mj = invmass[j];
       const double VV = Vi * Vj;
       const bool own_j = NEWTON || j < nlocal;
       double g[3] = {0.0, 0.0, 0.0}, G[3] = {0.0, 0.0, 0.0}, fij[3] = {0.0, 0.0, 0.0};
@@ -1021,11 +1058,11 @@ void PairSPHSolid::eval_crk(const Shape &shape)
           fij[a] = -0.5 * VV * (pi_c + pj_c + Q) * G[a];
           vG += dv[a] * G[a];
         }
-        dei += 0.5 * VV * (pj_c + 0.5 * Q) * vG / mi;
+        dei += 0.5 * VV * (pj_c + 0.5 * Q) * vG * inv_mi;
         const double rate = vdotr * gw;
         divi_contact += Vj * rate;
         if (own_j) {
-          de[j] += 0.5 * VV * (pi_c + 0.5 * Q) * vG / mj;
+          de[j] += 0.5 * VV * (pi_c + 0.5 * Q) * vG * inv_mj;
           drho_acc[j] += Vi * rhoj * rate;
         }
       } else {
@@ -1062,7 +1099,8 @@ void PairSPHSolid::eval_crk(const Shape &shape)
           // points closer than their spacing get the full viscosity back,
           // smoothly (a rational form of exp(-s^2), s = (spc - r) / (0.2 spc))
           const double vmean = 0.5 * (Vi + Vj);
-          if (phi > 0.0 && (DIM == 3 ? rsq * r < vmean : rsq < vmean)) {
+          if (phi > 0.0 && (DIM == 3 ? rsq * rsq * rsq < vmean * vmean : rsq < vmean)) {
+            const double r = std::sqrt(rsq);
             const double spc = DIM == 3 ? std::cbrt(vmean) : std::sqrt(vmean);
             const double s = (spc - r) / (0.2 * spc), s2 = s * s;
             phi /= 1.0 + s2 * (1.0 + s2 * (0.5 + s2 / 6.0));
@@ -1082,8 +1120,10 @@ void PairSPHSolid::eval_crk(const Shape &shape)
           Tj[k] = sj[k];
         }
         if (TENSILE) {
-          const double w0 = shape.f(0.5 * (dp[i] + dp[j]) * invh);
-          const double ratio = (w0 > 0.0) ? shape.f(q) / w0 : 0.0;
+          // f_ij = (W(r)/W(dp))^n, W(r) from the moments pass
+          const double invh = 1.0 / hij;
+          const double w0 = sigma_d * hpow(invh) * shape.f(0.5 * (dp[i] + dp[j]) * invh);
+          const double ratio = (w0 > 0.0) ? W / w0 : 0.0;
           double fn;
           if (n_int > 0) {
             fn = ratio;
@@ -1132,12 +1172,12 @@ void PairSPHSolid::eval_crk(const Shape &shape)
           wj += tvi * G[a];
           }
         }
-        dei += 0.5 * VV * (0.5 * Q * vG - wi) / mi;
+        dei += 0.5 * VV * (0.5 * Q * vG - wi) * inv_mi;
         // L_i = -sum_j V_j v_ij (x) grad_i W^R_ij, L_j = -sum V_i v_ji (x) grad_j W^R_ji
         for (int a = 0; a < DIM; a++)
           for (int b = 0; b < DIM; b++) Li[3 * a + b] -= Vj * dv[a] * gi[b];
         if (own_j) {
-          de[j] += 0.5 * VV * (0.5 * Q * vG - wj) / mj;
+          de[j] += 0.5 * VV * (0.5 * Q * vG - wj) * inv_mj;
           double *Lj = L[j];
           for (int a = 0; a < DIM; a++)
             for (int b = 0; b < DIM; b++) Lj[3 * a + b] += Vi * dv[a] * gj[b];
@@ -1161,7 +1201,8 @@ void PairSPHSolid::eval_crk(const Shape &shape)
 double PairSPHSolid::memory_usage()
 {
   return Pair::memory_usage() + (double) nmax_art * 7 * sizeof(double) +
-      (double) nmax_rk * (rk_msize + rk_csize) * sizeof(double);
+      (double) nmax_rk * (rk_msize + rk_csize + 2) * sizeof(double) +
+      (double) nmax_rk_pairs * 2 * sizeof(double);
 }
 
 void *PairSPHSolid::extract(const char *name, int &dim)

@@ -84,6 +84,13 @@ class PairSPHSolid : public Pair {
   int nmax_rk;
   double **rk_moments, **rk_corr;
   int rk_msize, rk_csize;    // values per atom for the run's dimension
+  // volume m/rho and 1/m of local and ghost atoms, and the kernel W_ij and
+  // (dW/dr)/r of every listed pair (W < 0: no interaction), from the moments
+  // pass for the force pass of the same step: no division, square root or
+  // kernel evaluation is done twice per pair
+  double *rk_volume, *rk_invmass;
+  double *rk_pair_kernel;
+  bigint nmax_rk_pairs;
   enum PairComm { COMM_FRAGMENT, COMM_RK_CORRECTION, COMM_RK_MOMENTS };
   int pair_comm;
   template <class Shape, int NEWTON, int DIM> void rk_corrections(const Shape &shape);

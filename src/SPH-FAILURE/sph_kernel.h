@@ -21,6 +21,7 @@
 #ifndef SPH_FAILURE_KERNEL_H
 #define SPH_FAILURE_KERNEL_H
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,23 +34,18 @@ struct CubicSplineShape {
   static constexpr const char *name = "cubic";
   static constexpr double eta_max = 2.0;
   explicit CubicSplineShape(int /*dim*/ = 3) {}
+  // f = (2-q)_+^3 / 4 - (1-q)_+^3, the same polynomials as the usual
+  // piecewise form, without branches: q is spread over [0, 2) in a pair
+  // loop, so a branch on q < 1 would be mispredicted about half the time
   double f(double q) const
   {
-    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return 0.25 * t * t * t;
-    }
-    return 0.0;
+    const double t1 = std::max(0.0, 2.0 - q), t2 = std::max(0.0, 1.0 - q);
+    return 0.25 * t1 * t1 * t1 - t2 * t2 * t2;
   }
   double df(double q) const
   {
-    if (q < 1.0) return -3.0 * q + 2.25 * q * q;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -0.75 * t * t;
-    }
-    return 0.0;
+    const double t1 = std::max(0.0, 2.0 - q), t2 = std::max(0.0, 1.0 - q);
+    return -0.75 * t1 * t1 + 3.0 * t2 * t2;
   }
   static double sigma(int dim)
   {
@@ -67,16 +63,14 @@ struct WendlandC2Shape {
   int dim;
   double f(double q) const
   {
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double t = std::max(0.0, 1.0 - 0.5 * q);    // 0 outside the support
     if (dim == 1) return t * t * t * (1.5 * q + 1.0);
     const double t2 = t * t;
     return t2 * t2 * (2.0 * q + 1.0);
   }
   double df(double q) const
   {
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double t = std::max(0.0, 1.0 - 0.5 * q);
     if (dim == 1) return -3.0 * q * t * t;
     return -5.0 * q * t * t * t;
   }
@@ -95,16 +89,14 @@ struct WendlandC4Shape {
   int dim;
   double f(double q) const
   {
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double t = std::max(0.0, 1.0 - 0.5 * q);
     const double t2 = t * t;
     if (dim == 1) return t2 * t2 * t * (2.0 * q * q + 2.5 * q + 1.0);
     return t2 * t2 * t2 * (35.0 / 12.0 * q * q + 3.0 * q + 1.0);
   }
   double df(double q) const
   {
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double t = std::max(0.0, 1.0 - 0.5 * q);
     const double t2 = t * t;
     if (dim == 1) return -3.5 * q * (2.0 * q + 1.0) * t2 * t2;
     return -14.0 / 3.0 * q * (2.5 * q + 1.0) * t2 * t2 * t;
