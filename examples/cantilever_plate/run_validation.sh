@@ -14,6 +14,9 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$ROOT/scripts/setup.sh"
+# progress lines (step, simulated time, wall time, time left) from the log every
+# PROGRESS_EVERY seconds: LAMMPS itself prints nothing with -screen none
+PROGRESS=("$VENV/bin/python" -m sphfailure.progress --every "${PROGRESS_EVERY:-30}")
 NS="${NS:-6 10 14 20}"
 FORMS="${FORMS:-crk;standard;standard:tensile 0.3 4}"
 NP="${NP:-2}"
@@ -36,7 +39,8 @@ for form in "${forms[@]}"; do
     fi
     echo "validation: $name, $periods periods on $NP ranks ($(date +%H:%M:%S))"
     start=$(date +%s)
-    "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.cantilever_plate -var n "$n" \
+    "${PROGRESS[@]}" --log "$OUT/$name.log" -- \
+      "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.cantilever_plate -var n "$n" \
       -var formulation "$formulation" -var options "$options" -var periods "$periods" \
       -var out "$OUT/$name" -log "$OUT/$name.log" -screen none
     echo "$(( $(date +%s) - start )) $NP" > "$OUT/$name.wall_s"

@@ -11,6 +11,9 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$ROOT/scripts/setup.sh"
+# progress lines (step, simulated time, wall time, time left) from the log every
+# PROGRESS_EVERY seconds: LAMMPS itself prints nothing with -screen none
+PROGRESS=("$VENV/bin/python" -m sphfailure.progress --every "${PROGRESS_EVERY:-30}")
 DPS="${DPS:-0.02 0.01}"
 FORMS="${FORMS:-crk;standard;standard:density summation}"
 NP="${NP:-2}"
@@ -33,7 +36,8 @@ for dp in $DPS; do
     fi
     echo "validation: $name on $NP ranks ($(date +%H:%M:%S))"
     start=$(date +%s)
-    "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.noh_2d -var data "$OUT/rings_$dp.data" \
+    "${PROGRESS[@]}" --log "$OUT/$name.log" -- \
+      "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.noh_2d -var data "$OUT/rings_$dp.data" \
       -var dp "$dp" -var formulation "$formulation" -var options "$options" -var out "$OUT/$name" \
       -log "$OUT/$name.log" -screen none
     echo "$(( $(date +%s) - start )) $NP" > "$OUT/$name.wall_s"

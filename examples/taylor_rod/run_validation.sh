@@ -13,6 +13,9 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$ROOT/scripts/setup.sh"
+# progress lines (step, simulated time, wall time, time left) from the log every
+# PROGRESS_EVERY seconds: LAMMPS itself prints nothing with -screen none
+PROGRESS=("$VENV/bin/python" -m sphfailure.progress --every "${PROGRESS_EVERY:-30}")
 NDS="${NDS:-10 15 20}"
 CODES="${CODES:-crk standard tlsph}"
 NP="${NP:-2}"
@@ -30,10 +33,12 @@ for nd in $NDS; do
     echo "validation: $name on $NP ranks ($(date +%H:%M:%S))"
     start=$(date +%s)
     if [ "$code" = tlsph ]; then
-      "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.taylor_tlsph -var nd "$nd" \
+      "${PROGRESS[@]}" --log "$name.log" -- \
+        "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.taylor_tlsph -var nd "$nd" \
         -var wall harmonic -var tag "_$name" -log "$name.log" -screen none
     else
-      "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.taylor_rod -var nd "$nd" \
+      "${PROGRESS[@]}" --log "$name.log" -- \
+        "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.taylor_rod -var nd "$nd" \
         -var matfile tantalum_jc.sphmat -var mat tantalum_jc_nothermal -var wall harmonic \
         -var formulation "$code" -var tag "_$name" -log "$name.log" -screen none
     fi

@@ -13,6 +13,9 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$ROOT/scripts/setup.sh"
+# progress lines (step, simulated time, wall time, time left) from the log every
+# PROGRESS_EVERY seconds: LAMMPS itself prints nothing with -screen none
+PROGRESS=("$VENV/bin/python" -m sphfailure.progress --every "${PROGRESS_EVERY:-30}")
 NRS="${NRS:-100 200}"
 NP="${NP:-2}"
 STRAIN="${STRAIN:-stress}"
@@ -29,7 +32,8 @@ for nr in $NRS; do
   "$VENV/bin/python" make_disk.py --nr "$nr" --v0 100 -o "$OUT/disk_nr${nr}.data"
   echo "validation: $name on $NP ranks ($(date +%H:%M:%S))"
   start=$(date +%s)
-  "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.tensile_disk -var data "$OUT/disk_nr${nr}.data" \
+  "${PROGRESS[@]}" --log "$OUT/$name.log" -- \
+    "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.tensile_disk -var data "$OUT/disk_nr${nr}.data" \
     -var dr "$dr" -var strain "$STRAIN" -var out "$OUT/$name" -log "$OUT/$name.log" -screen none
   echo "$(( $(date +%s) - start )) $NP" > "$OUT/$name.wall_s"
   grep -E "^TENSILE_DISK" "$OUT/$name.log" || true

@@ -17,6 +17,9 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$ROOT/scripts/setup.sh"
+# progress lines (step, simulated time, wall time, time left) from the log every
+# PROGRESS_EVERY seconds: LAMMPS itself prints nothing with -screen none
+PROGRESS=("$VENV/bin/python" -m sphfailure.progress --every "${PROGRESS_EVERY:-30}")
 RUNS="${RUNS:-100:10 200:10 400:10 100:100 200:100 400:100}"
 NP="${NP:-2}"
 OUT="${OUT:-$ROOT/out/tensile_rod_validation}"
@@ -42,7 +45,8 @@ for run in $RUNS; do
   fi
   echo "validation: $name on $NP ranks ($(date +%H:%M:%S))"
   start=$(date +%s)
-  "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.tensile_rod -var nx "$nx" -var v0 "$v0" \
+  "${PROGRESS[@]}" --log "$OUT/$name.log" -- \
+    "$VENV/bin/mpirun" -np "$NP" "$VENV/bin/lmp" -in in.tensile_rod -var nx "$nx" -var v0 "$v0" \
     -var seed "$seed" -var tend "${tend_us}e-6" -var out "$OUT/$name" -log "$OUT/$name.log" -screen none
   echo "$(( $(date +%s) - start )) $NP" > "$OUT/$name.wall_s"
   grep -E "^TENSILE_ROD" "$OUT/$name.log" || true
