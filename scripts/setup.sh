@@ -27,8 +27,9 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 PY="$VENV/bin/python"
 # mpi4py: a Session on several MPI ranks (runs with the wheel's MPICH)
+# pyh5md: an H5MD reader independent of the package's writer, for the tests
 DEPS=("$LAMMPS_WHEEL" numpy scipy matplotlib pytest MDAnalysis h5py "mpi4py==4.1.2"
-      "scikit-build-core>=0.8")
+      "scikit-build-core>=0.8" pyh5md)
 stamp="$VENV/.sphfailure-deps"
 # the stamp holds the list installed: a venv made with an older list gets the new packages
 if [ "$(cat "$stamp" 2>/dev/null)" != "${DEPS[*]}" ]; then

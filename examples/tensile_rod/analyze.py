@@ -20,7 +20,7 @@ from sphfailure.analytic import grady_kipp_size
 from sphfailure.dumps import LammpsDump
 from sphfailure.fragments import (cumulative_mass_distribution, fragment_linear_size,
                                   fragment_table, mass_weighted_mean)
-from sphfailure.plots import plot_mass_distributions, scatter_frame
+from sphfailure.plots import frame_title, plot_mass_distributions, scatter_frame
 
 # SS304 (potentials/steinberg1996.sphmat): rho0, C0, G0; Weibull k, m
 RHO0, C0, G0 = 7900.0, 4570.0, 77.0e9
@@ -44,14 +44,24 @@ def grady_kipp_mass(v0):
     return RHO0 * size * min(size, ROD_WIDTH)
 
 
+def _check_time(dump):
+    """The figures are titled by simulated time: say so when a dump lacks it."""
+    missing = [f.step for f in dump.frames if f.time is None]
+    if missing:
+        print(f"analyze.py: warning: {dump.path}: no simulated time in {len(missing)} frames "
+              "(the input needs 'dump_modify ID time yes'): titled by step", file=sys.stderr)
+
+
 def analyse_run(prefix, v0, figdir):
     final = LammpsDump(prefix + ".final.dump")
+    _check_time(final)
     frame = final[len(final) - 1]
     frag = frame["fragment"].astype(np.int64)
     mass = frame["mass"]
     pos = np.column_stack([frame["x"], frame["y"], np.zeros_like(frame["x"])])
     vel = np.column_stack([frame["vx"], frame["vy"], np.zeros_like(frame["x"])])
-    table = fragment_table(frag, mass, pos, vel, rho=frame["rho"], step=frame.step)
+    table = fragment_table(frag, mass, pos, vel, rho=frame["rho"], step=frame.step,
+                           time=frame.time)
     name = os.path.basename(prefix)
     table.to_csv(prefix + ".fragments.csv")
     total = mass.sum()
@@ -65,21 +75,24 @@ def analyse_run(prefix, v0, figdir):
     # the earlier measure, for comparison: every piece taken as spanning the rod
     full_width = table.mass[major] / (RHO0 * ROD_WIDTH)
     scatter_frame(frame, color="rho", output=os.path.join(figdir, f"{name}_density.png"),
-                  title=f"{name}: mass density (kg/m^3), t = {frame.time * 1e6 if frame.time else 0:.0f} us")
+                  title=frame_title(frame, f"{name}: mass density"))
     scatter_frame(frame, color="damage", vmin=0.0, vmax=1.0,
-                  output=os.path.join(figdir, f"{name}_damage.png"), title=f"{name}: damage D")
+                  output=os.path.join(figdir, f"{name}_damage.png"),
+                  title=frame_title(frame, f"{name}: damage D"))
     scatter_frame(frame, color="fragment", output=os.path.join(figdir, f"{name}_fragments.png"),
-                  categorical=True, title=f"{name}: fragments (failed nodes grey)")
+                  categorical=True,
+                  title=frame_title(frame, f"{name}: fragments (failed nodes grey)"))
     if os.path.exists(prefix + ".dump"):
         snaps = LammpsDump(prefix + ".dump")
+        _check_time(snaps)
         for k in range(len(snaps)):
             snap = snaps[k]
             scatter_frame(snap, color="strain", vmin=0.0,
                           output=os.path.join(figdir, f"{name}_strain_{k}.png"),
-                          title=f"{name}: strain (eq. 2), step {snap.step}")
+                          title=frame_title(snap, f"{name}: strain (eq. 2)"))
             scatter_frame(snap, color="damage", vmin=0.0, vmax=1.0,
                           output=os.path.join(figdir, f"{name}_damage_{k}.png"),
-                          title=f"{name}: damage D, step {snap.step}")
+                          title=frame_title(snap, f"{name}: damage D"))
     result = {
         "run": name,
         "v0": v0,

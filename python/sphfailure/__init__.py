@@ -16,7 +16,22 @@ _HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def plugin_dir():
-    """Folder holding ``sphfailureplugin.so`` (the ``lammps.plugins`` entry point)."""
+    """Folder holding ``sphfailureplugin.so``."""
+    return _HERE
+
+
+def _entry_point_dir():
+    """The ``lammps.plugins`` entry point: called by the LAMMPS wheel's ``lmp``
+    launcher, which puts the returned folder in front of LAMMPS_PLUGIN_PATH
+    itself.  Importing this package has already put it there (and a user may
+    have too): removed here, or LAMMPS would find the folder twice and load
+    the plugin twice ("Loaded 1 plugins" printed twice)."""
+    paths = [p for p in os.environ.get("LAMMPS_PLUGIN_PATH", "").split(":")
+             if p and os.path.realpath(p) != os.path.realpath(_HERE)]
+    if paths:
+        os.environ["LAMMPS_PLUGIN_PATH"] = ":".join(paths)
+    else:
+        os.environ.pop("LAMMPS_PLUGIN_PATH", None)
     return _HERE
 
 
@@ -54,8 +69,8 @@ def _register():
 _preload_mpi()
 _register()
 
-_SUBMODULES = ("analytic", "catalog", "dumps", "fragments", "logs", "plots", "problems", "session",
-               "cli")
+_SUBMODULES = ("analytic", "catalog", "dumps", "fragments", "logs", "plots", "problems",
+               "progress", "session", "cli")
 
 
 def __getattr__(name):

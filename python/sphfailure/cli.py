@@ -6,7 +6,7 @@ Subcommands (``python -m sphfailure SUBCOMMAND --help`` for the options)::
     massdist  DUMP... --output fig.png                           cumulative mass distributions
     plot      DUMP --color COLUMN --output fig.png               2-D scatter of one frame
     catalog   DUMP... --output cat.h5                            HDF5 fragment catalogue
-    h5md      DUMP... --output traj.h5md                         dump -> H5MD (MDAnalysis)
+    h5md      DUMP... --output traj.h5md                         dump -> H5MD
     probes    DUMP... --z Z [Z ...] [--output probes.csv]        tube surface velocities
 
 Exit status: 0 on success, 1 for a user error (missing or malformed dump,
@@ -71,6 +71,18 @@ def _open(args, paths=None):
     for w in caught:
         print(f"{PROG}: warning: {w.message}", file=sys.stderr)
     return dump
+
+
+def _note_time(prog, dump, what):
+    """Warn on standard error when frames of the dump have no simulated time."""
+    if dump.dt is not None:
+        return False
+    missing = sum(1 for f in dump.frames if f.time is None)
+    if missing:
+        print(f"{PROG}: warning: {dump.path}: {missing} of {len(dump)} frames have no "
+              "simulated time (no 'dump_modify ID time yes' in the input; or give --dt): "
+              f"{what}", file=sys.stderr)
+    return bool(missing)
 
 
 def _frame_index(dump, args):
@@ -265,19 +277,27 @@ def build_parser():
     _fragment_opts(p)
     p.set_defaults(func=cmd_catalog)
 
-    p = sub.add_parser("h5md", help="convert a dump to H5MD (MDAnalysis H5MDWriter)",
-                       description="Convert a dump to H5MD with MDAnalysis: positions, "
-                                   "velocities, box, and chosen columns as observables.")
+    p = sub.add_parser("h5md", help="convert a dump to H5MD",
+                       description="Convert a dump to H5MD 1.1: positions and velocities "
+                                   "(float64, the dimension of the run), box with its "
+                                   "boundary, species (atom types), ids, and chosen columns "
+                                   "as observables, in the units of the dump. The dump needs "
+                                   "its simulated time (dump_modify ID time yes) or --dt.")
     _common(p, multi=True)
     p.add_argument("-o", "--output", required=True, help="H5MD file")
     p.add_argument("--columns", nargs="+", default=None,
                    help="extra per-atom columns written as observables ('all' for every "
-                        "column; type is always included)")
+                        "column)")
     p.add_argument("--units", default="auto",
                    choices=("auto", "none", "si", "metal", "real", "cgs"),
-                   help="LAMMPS units of the dump; converted to Angstrom/ps for MDAnalysis. "
+                   help="LAMMPS units of the dump, written as H5MD unit attributes. "
                         "auto: ITEM: UNITS of the dump, else si (the SPH-FAILURE "
                         "convention). none: raw numbers, no unit attributes")
+    p.add_argument("--dimension", default="auto", choices=("auto", "2", "3"),
+                   help="spatial dimension (auto: 2 when the dump has no z column)")
+    p.add_argument("--mdanalysis", action="store_true",
+                   help="for MDAnalysis's H5MD reader: a 3-D box and Angstrom, ps, "
+                        "Angstrom/ps (MDAnalysis knows no metre)")
     p.add_argument("--frames", type=int, nargs="+", help="frame indices (default all)")
     p.set_defaults(func=cmd_h5md)
 
@@ -389,9 +409,9 @@ def cmd_massdist(args):
         if args.gk_factor is None:
             raise UserError("a Grady-Kipp size needs --gk-factor (mass = factor * L**power)")
         marker = grady_kipp_marker_mass(gk, args.gk_factor, args.gk_power)
-        label = label or f"Grady-Kipp L = {gk:.3g}"
     prog = _Progress(args.quiet, "run")
     runs, rows = [], []
+    units = None
     for k, path in enumerate(args.dump):
         name = args.labels[k] if args.labels else os.path.basename(path)
         if _is_hdf5(path):
@@ -399,6 +419,7 @@ def cmd_massdist(args):
         else:
             dump = _open(args, [path])
             step, frame = dump.read(_frame_index(dump, args))
+            units = units or frame.units
             _, table = analyse_frame(frame, **_fragment_kwargs(args))
             _note_damage(prog, table, args)
         m, F = table.cumulative_mass_distribution(total_mass=args.total_mass)
@@ -406,8 +427,17 @@ def cmd_massdist(args):
         runs.append((name, m, F, total))
         rows.extend((name, mm, ff) for mm, ff in zip(m, F))
         prog(k, len(args.dump), table.step)
+    from .catalog import unit_of
+
+    units = units or "si"
+    mass_unit = unit_of("mass", units)
+    if gk is not None and label is None:
+        lu = unit_of("length", units)
+        label = (f"Grady-Kipp L = {gk:.3g}{' ' + lu if lu else ''}, mass {marker:.3g}"
+                 f"{' ' + mass_unit if mass_unit else ''}")
     plot_mass_distributions(runs, args.output, marker=marker, marker_label=label,
-                            normalise=args.normalise, logx=not args.linear, title=args.title)
+                            normalise=args.normalise, logx=not args.linear, title=args.title,
+                            mass_unit=mass_unit)
     prog.note(f"wrote {args.output}")
     if args.csv:
         import csv
@@ -429,6 +459,8 @@ def cmd_plot(args):
     dump = _open(args)
     i = _frame_index(dump, args)
     step, frame = dump.read(i)
+    if frame.time is None:
+        _note_time(prog, dump, "the figure is titled by step")
     scatter_frame(frame, color=args.color, output=args.output, x=args.x, y=args.y,
                   cmap=args.cmap, categorical=True if args.categorical else None,
                   size=args.size, vmin=args.vmin, vmax=args.vmax, title=args.title,
@@ -452,6 +484,9 @@ def cmd_catalog(args):
         raise UserError(str(exc)) from None
     frames = frames[::args.every]
     prog = _Progress(args.quiet)
+    _note_time(prog, dump, "their time in the catalogue is NaN")
+    if not dump.info(0).units:
+        prog.note("the dump has no ITEM: UNITS: recording LAMMPS units si")
     n = dump_to_catalog(dump, args.output, frames=frames, snapshot_frames=snaps,
                         snapshot_columns=args.snapshot_columns, progress=prog,
                         **_fragment_kwargs(args))
@@ -478,9 +513,16 @@ def cmd_h5md(args):
     except IndexError as exc:
         raise UserError(str(exc)) from None
     n = dump_to_h5md(dump, args.output, extra_columns=cols, units=units, dt=args.dt,
-                     frames=frames, progress=prog)
-    prog.note(f"wrote {args.output}: {n} frames ({units} -> "
-              f"{'raw numbers' if units == 'none' else 'Angstrom, ps'})")
+                     frames=frames, progress=prog, mdanalysis=args.mdanalysis,
+                     dimension=args.dimension if args.dimension == "auto" else
+                     int(args.dimension))
+    if units == "none":
+        what = "raw numbers"
+    elif args.mdanalysis:
+        what = f"{units} -> Angstrom, ps, 3-D box for MDAnalysis"
+    else:
+        what = f"units {units}"
+    prog.note(f"wrote {args.output}: {n} frames ({what})")
     return 0
 
 

@@ -18,9 +18,31 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["scatter_frame", "fragment_colors", "plot_mass_distributions",
-           "grady_kipp_marker_mass"]
+           "grady_kipp_marker_mass", "format_time", "axis_label", "frame_title"]
 
 FAILED_COLOR = (0.82, 0.82, 0.82, 1.0)
+
+
+def format_time(t, units="si"):
+    """A simulated time for a title: ``"t = 37.5 us"`` (seconds of the si and cgs
+    unit styles in s, ms, us or ns by magnitude; ps / fs for metal / real)."""
+    units = (units or "si").lower()
+    if units in ("si", "cgs"):
+        for scale, name in ((1.0, "s"), (1e-3, "ms"), (1e-6, "us"), (1e-9, "ns")):
+            if abs(t) >= scale or name == "ns":
+                return f"t = {t / scale:.4g} {name}"
+    unit = {"metal": "ps", "real": "fs"}.get(units)
+    return f"t = {t:.4g}" + (f" {unit}" if unit else "")
+
+
+def axis_label(column, units="si"):
+    """``"x (m)"``: a dump column with the unit of its quantity in the LAMMPS
+    unit style ``units`` (the bare name when the quantity is unknown or a
+    pure number)."""
+    from .catalog import column_quantity, unit_of
+
+    u = unit_of(column_quantity(column), units)
+    return f"{column} ({u})" if u and u != "1" else column
 
 
 def _figure(figsize):
@@ -58,8 +80,13 @@ def fragment_colors(frag_ids, cmap="tab20"):
 
 def scatter_frame(frame, color="rho", output=None, x="x", y="y", cmap=None, categorical=None,
                   size=None, vmin=None, vmax=None, title=None, fragment_kwargs=None,
-                  figsize=(8, 4.5), dpi=150, equal=True):
+                  figsize=(8, 4.5), dpi=150, equal=True, units=None):
     """2-D scatter of the nodes of ``frame`` coloured by column ``color``.
+
+    Axes and colour bar are labelled with the units of their columns in the
+    LAMMPS unit style ``units`` (default: the frame's ``ITEM: UNITS``, else
+    ``si``); the default title names the colour column and the frame's
+    simulated time (the step when the frame has no time).
 
     ``color="fragment"`` (when the frame has no such column) computes the
     fragment ids with :func:`sphfailure.fragments.analyse_frame`
@@ -70,6 +97,8 @@ def scatter_frame(frame, color="rho", output=None, x="x", y="y", cmap=None, cate
     """
     from .dumps import DumpColumnError
 
+    if units is None:
+        units = getattr(frame, "units", None) or "si"
     for c in (x, y):
         if c not in frame:
             raise DumpColumnError(getattr(frame, "path", "<frame>"), c,
@@ -99,18 +128,30 @@ def scatter_frame(frame, color="rho", output=None, x="x", y="y", cmap=None, cate
     else:
         sc = ax.scatter(xs, ys, c=values.astype(float), s=size, linewidths=0,
                         cmap=cmap or "viridis", vmin=vmin, vmax=vmax)
-        fig.colorbar(sc, ax=ax, label=color)
-    ax.set_xlabel(x)
-    ax.set_ylabel(y)
+        fig.colorbar(sc, ax=ax, label=axis_label(color, units))
+    ax.set_xlabel(axis_label(x, units))
+    ax.set_ylabel(axis_label(y, units))
     if equal:
         ax.set_aspect("equal", adjustable="datalim")
-    step = getattr(frame, "step", None)
-    ax.set_title(title if title is not None else
-                 f"{color}" + (f", step {step}" if step is not None else ""))
+    if title is None:
+        title = frame_title(frame, color, units)
+    ax.set_title(title)
     fig.tight_layout()
     if output is not None:
         fig.savefig(output, dpi=dpi)
     return fig
+
+
+def frame_title(frame, what, units=None):
+    """``"<what>, t = 37.5 us"`` from the frame's simulated time, or
+    ``"<what>, step N"`` when the frame has none."""
+    if units is None:
+        units = getattr(frame, "units", None) or "si"
+    t = getattr(frame, "time", None)
+    if t is not None:
+        return f"{what}, {format_time(t, units)}"
+    step = getattr(frame, "step", None)
+    return f"{what}" + (f", step {step}" if step is not None else "")
 
 
 def grady_kipp_marker_mass(size, factor, power=1.0):
@@ -123,7 +164,8 @@ def grady_kipp_marker_mass(size, factor, power=1.0):
 
 
 def plot_mass_distributions(runs, output=None, marker=None, marker_label=None, normalise=False,
-                            logx=True, title=None, xlabel=None, figsize=(6.5, 4.5), dpi=150):
+                            logx=True, title=None, xlabel=None, figsize=(6.5, 4.5), dpi=150,
+                            mass_unit=None):
     """Cumulative mass distributions of several runs on one plot.
 
     ``runs``: sequence of ``(label, masses, fractions)`` (as returned by
@@ -132,7 +174,8 @@ def plot_mass_distributions(runs, output=None, marker=None, marker_label=None, n
     Drawn as step functions.  ``normalise``
     divides each run's masses by its total mass (the marker by the first
     run's total).  ``marker``: a mass (same units as the x axis before
-    normalisation) drawn as a vertical dashed line.
+    normalisation) drawn as a vertical dashed line.  ``mass_unit`` (e.g.
+    ``"kg"``) labels the mass axis when the masses are not normalised.
     """
     fig, ax = _figure(figsize)
     first_total = None
@@ -166,7 +209,8 @@ def plot_mass_distributions(runs, output=None, marker=None, marker_label=None, n
                    label=marker_label if marker_label is not None else "marker")
     if logx:
         ax.set_xscale("log")
-    ax.set_xlabel(xlabel or ("fragment mass / total mass" if normalise else "fragment mass"))
+    ax.set_xlabel(xlabel or ("fragment mass / total mass" if normalise else
+                             "fragment mass" + (f" ({mass_unit})" if mass_unit else "")))
     ax.set_ylabel("cumulative mass fraction")
     ax.set_ylim(0, 1.05)
     ax.grid(alpha=0.3)

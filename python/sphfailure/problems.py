@@ -435,7 +435,7 @@ class _Builder:
             refs = [self.p.reference(n) for n in state]
             self.add(f"dump dump all custom {int(dump_every)} {_word(dump)} id type x y z "
                      "vx vy vz " + " ".join(refs) + (f" c_{frag}" if frag else ""))
-            mod = "dump_modify dump sort id format float %.16g"
+            mod = "dump_modify dump sort id time yes format float %.16g"
             for r, n in zip(refs, state):
                 mod += f" colname {r} {n}"
             if frag:

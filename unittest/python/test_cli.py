@@ -161,14 +161,24 @@ def test_catalog_and_h5md(tmp_path, capsys):
     snap = catalog.read_snapshot(cat, 1000)
     assert set(snap) == {"x", "y", "damage", "fragment", "attrs"}
     out = str(tmp_path / "t.h5md")
-    rc = main(["h5md", path, "-o", out, "--columns", "damage", "--dt", "1e-7"])
+    rc = main(["h5md", path, "-o", out, "--columns", "damage", "--dt", "1e-7", "--mdanalysis"])
     err = capsys.readouterr().err
     assert rc == 0 and "assuming LAMMPS units si" in err
     u = mda.Universe(out)
     assert u.trajectory.n_frames == 2
     u.trajectory[1]
     assert u.trajectory.ts.data["step"] == 1000
-    assert set(u.trajectory.ts.data) >= {"damage", "type"}
+    assert u.trajectory.ts.time == pytest.approx(1000 * 1e-7 * 1e12)  # ps
+    assert set(u.trajectory.ts.data) >= {"damage"}
+    import h5py
+
+    with h5py.File(out, "r") as f:
+        assert f["particles/trajectory/species/value"].shape == (2, 33)
+    rc = main(["h5md", path, "-o", out, "--columns", "damage", "--dt", "1e-7"])
+    assert rc == 0
+    with h5py.File(out, "r") as f:
+        assert f["particles/all/position/value"].attrs["unit"] == "m"
+        assert f["particles/all/box"].attrs["dimension"] == 3
     assert main(["h5md", path, "-o", out, "--columns", "nope"]) == 1
     assert "no column 'nope'" in capsys.readouterr().err
 

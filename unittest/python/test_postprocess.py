@@ -543,7 +543,8 @@ def test_catalog_round_trip(tmp_path):
 
     path, _ = write_blocks(tmp_path)
     out = os.path.join(tmp_path, "cat.h5")
-    n = catalog.dump_to_catalog(path, out, snapshot_frames=[-1], rho="c_sph[1]")
+    with pytest.warns(UserWarning, match="no simulated time"):
+        n = catalog.dump_to_catalog(path, out, snapshot_frames=[-1], rho="c_sph[1]")
     assert n == 2
     with h5py.File(out, "r") as f:
         assert f.attrs["layout"] == catalog.LAYOUT and f.attrs["layout_version"] == 1
@@ -587,7 +588,7 @@ def test_h5md_round_trip_si(tmp_path):
     path, _ = write_blocks(tmp_path)
     out = os.path.join(tmp_path, "traj.h5md")
     n = catalog.dump_to_h5md(path, out, extra_columns=["c_sph[1]", "damage"], units="si",
-                             dt=1e-7)
+                             dt=1e-7, mdanalysis=True)
     assert n == 2
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -602,7 +603,7 @@ def test_h5md_round_trip_si(tmp_path):
         assert np.allclose(ts.velocities,
                            np.column_stack([fr["vx"], fr["vy"], fr["vz"]]) * 1e-2, rtol=1e-6)
         assert np.allclose(ts.data["c_sph[1]"], fr["c_sph[1]"])
-        assert np.array_equal(ts.data["type"], fr["type"])
+        assert "type" not in ts.data  # the H5MD species element, not an observable
         assert np.allclose(ts.data["box_lo"], -50e10)
         assert np.allclose(ts.dimensions, [100e10, 100e10, 100e10, 90, 90, 90], rtol=1e-6)
 
@@ -612,13 +613,15 @@ def test_h5md_raw_numbers(tmp_path):
 
     path, _ = write_blocks(tmp_path)
     out = os.path.join(tmp_path, "raw.h5md")
-    catalog.dump_to_h5md(path, out, units="none")
+    with pytest.raises(DumpError, match="no simulated time"):  # neither ITEM: TIME nor dt
+        catalog.dump_to_h5md(path, out, units="none")
+    catalog.dump_to_h5md(path, out, units="none", dt=2.0, mdanalysis=True)
     r = H5MDReader(out, convert_units=False)
     ts = r[1]
     fr = read_frame(path, 1)[1]
     assert np.allclose(ts.positions, positions(fr), atol=1e-6)
-    assert ts.time == 1000  # no dt: time = step
-    assert set(ts.data) >= {"type", "box_lo", "step"}
+    assert ts.time == 2000.0  # step * dt
+    assert set(ts.data) >= {"box_lo", "step"}
     with pytest.raises(DumpColumnError):
         catalog.dump_to_h5md(path, out, extra_columns=["nope"])
 
