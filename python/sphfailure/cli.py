@@ -348,7 +348,11 @@ def cmd_fragments(args):
               f"{table.n_failed} failed nodes")
     if args.output:
         if args.output.lower().endswith((".h5", ".hdf5")):
-            with CatalogWriter(args.output, source=os.path.basename(dump.path)) as cat:
+            from .catalog import dump_units
+
+            style, how = dump_units(dump)
+            with CatalogWriter(args.output, source=os.path.basename(dump.path), units=style,
+                               units_source=how) as cat:
                 cat.add_fragments(table)
         else:
             table.to_csv(args.output)

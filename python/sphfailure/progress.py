@@ -153,10 +153,11 @@ def _format_time(t, tend=None):
             return f"{t / scale:.4g} {name}"
 
 
-def format_progress(step, t, tend, wall, t_first=None, wall_first=0.0):
+def format_progress(step, t, tend, wall, t_first=None, wall_first=0.0, final=False):
     """The progress line: step, simulated time (of ``tend``, with the
     fraction), wall time and an estimate of the time left (linear in
-    simulated time since ``t_first`` at wall time ``wall_first``)."""
+    simulated time since ``t_first`` at wall time ``wall_first``; none in
+    the ``final`` line, which says "finished")."""
     parts = [f"step {step}"]
     if t is not None:
         if tend:
@@ -166,9 +167,11 @@ def format_progress(step, t, tend, wall, t_first=None, wall_first=0.0):
         else:
             parts.append(f"t = {_format_time(t)}")
     parts.append(f"wall {format_duration(wall)}")
+    if final:
+        return "progress: " + ", ".join(parts) + " (finished)"
     if t is not None and tend and t_first is not None and t > t_first and wall > wall_first:
         rate = (t - t_first) / (wall - wall_first)
-        parts.append(f"about {format_duration((tend - t) / rate)} left")
+        parts.append(f"about {format_duration(max(tend - t, 0.0) / rate)} left")
     return "progress: " + ", ".join(parts)
 
 
@@ -194,8 +197,8 @@ def run_with_progress(command, log, every=30.0, tend=None, time_column=None, tim
             return
         wall = _time.monotonic() - start
         line = format_progress(follower.step, follower.time, follower.tend, wall,
-                               follower.first, wall_first or 0.0)
-        print(line + (" (finished)" if final else ""), file=stream, flush=True)
+                               follower.first, wall_first or 0.0, final=final)
+        print(line, file=stream, flush=True)
         printed_rows = follower.rows
 
     try:

@@ -164,7 +164,7 @@ def test_catalog_of_the_demo_dumps(demo_run, tmp_path, capsys):
     t_snap, t_final = dump[0].time, dump[1].time
     assert t_snap == pytest.approx(37.5e-6, rel=0.05) and t_final > 40e-6
     with h5py.File(cat, "r") as f:
-        assert f.attrs["units"] == "si"
+        assert f.attrs["units"] == "si" and f.attrs["units_source"] == "dump"
         groups = sorted(f["fragments"].values(), key=lambda g: g.attrs["step"])
         assert [g.attrs["time"] for g in groups] == [t_snap, t_final]
         g = groups[-1]
@@ -409,6 +409,8 @@ def test_progress_line():
     assert line == ("progress: step 1000, t = 100 us of 500 us (20 %), wall 0:00:50, "
                     "about 0:03:20 left")
     assert format_progress(5, None, None, 3.0) == "progress: step 5, wall 0:00:03"
+    assert format_progress(2500, 500e-6, 500e-6, 60.0, 0.0, final=True) == \
+        "progress: step 2500, t = 500 us of 500 us (100 %), wall 0:01:00 (finished)"
 
 
 def test_progress_of_a_short_run(tmp_path):
@@ -447,6 +449,8 @@ def test_progress_of_a_short_run(tmp_path):
     assert m, last
     assert int(m.group(1)) == 8010 and float(m.group(2)) == pytest.approx(40.05)
     assert m.group(3) == "100"
+    for line in lines[1:-1]:  # lines while it ran (a fast machine may print none)
+        assert re.search(r"about \d+:\d\d:\d\d left$", line), line
     # a failing run: its status and its ERROR line
     (tmp_path / "in.bad").write_text("units lj\nnot_a_command\n")
     out = subprocess.run([sys.executable, "-m", "sphfailure.progress", "--log", log, "--",
