@@ -20,6 +20,7 @@
 
 #include "fix_sph_flaws.h"
 #include "sph_constitutive.h"
+#include "sph_restart_blob.h"
 #include "sphfailure_links.h"
 
 #include "atom.h"
@@ -45,10 +46,11 @@ static constexpr int kStateCols = 3;    // strain, largest strain, activated fla
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), flawfix(nullptr), core(nullptr), table(nullptr), threshold(1.0),
     pseudoplastic(false),
-    state(nullptr), nconverted(0), nmax_old(0)
+    state(nullptr), nconverted(0), nmax_old(0), data_warned(false)
 {
   restart_peratom = 1;
   restart_global = 1;
+  wd_section = 1;    // the strain history in data files (write_data)
   create_attribute = 1;    // atoms created later start with no strain history
   peratom_flag = 1;
   size_peratom_cols = kStateCols;
@@ -157,6 +159,7 @@ int FixSPHDamage::setmask()
 
 void FixSPHDamage::init()
 {
+  from_data.clear();
   flawfix = dynamic_cast<FixSPHFlaws *>(modify->get_fix_by_id(flaws_id));
   if (!flawfix || strcmp(flawfix->style, "sph/flaws") != 0)
     error->all(FLERR, "Fix {} keyword flaws: '{}' is not the ID of a fix sph/flaws", style,
@@ -287,7 +290,15 @@ void FixSPHDamage::copy_arrays(int i, int j, int)
 
 void FixSPHDamage::set_arrays(int i)
 {
+  if (keep_data_state(i)) return;
   for (int k = 0; k < kStateCols; k++) state[i][k] = 0.0;
+}
+
+bool FixSPHDamage::keep_data_state(int i)
+{
+  if (i >= static_cast<int>(from_data.size()) || !from_data[i]) return false;
+  from_data[i] = 0;
+  return true;
 }
 
 int FixSPHDamage::pack_exchange(int i, double *buf)
@@ -314,6 +325,10 @@ void FixSPHDamage::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const int size = static_cast<int>(extra[nlocal][m]);
+  if (size != kStateCols + 1)
+    error->one(FLERR, "Fix {} {}: restart file has {} values per atom, this version expects {}",
+               style, id, size - 1, kStateCols);
   m++;
   for (int k = 0; k < kStateCols; k++) state[nlocal][k] = extra[nlocal][m++];
 }
@@ -328,18 +343,113 @@ int FixSPHDamage::maxsize_restart()
   return kStateCols + 1;
 }
 
+// version 2: the first layout with a signature
+static const char *kDamageSignature = "sph/damage 2 strain:1 strain_max:1 n_active:1";
+
 void FixSPHDamage::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double list[1] = {static_cast<double>(nconverted)};
-  int size = sizeof(list);
+  RestartRecord rec;
+  rec.signature = kDamageSignature;
+  rec.values = {static_cast<double>(nconverted)};
+  const std::string bytes = pack_record(rec);
+  int size = static_cast<int>(bytes.size());
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(list), 1, fp);
+  fwrite(bytes.data(), 1, bytes.size(), fp);
 }
 
 void FixSPHDamage::restart(char *buf)
 {
-  nconverted = static_cast<bigint>(((double *) buf)[0]);
+  RestartRecord rec;
+  if (!unpack_record(buf, rec))
+    error->all(FLERR,
+               "Fix {} {}: the restart file has no layout signature (written by an earlier "
+               "version of the fix); its per-atom state cannot be read safely by this version",
+               style, id);
+  if (rec.signature != kDamageSignature)
+    error->all(FLERR,
+               "Fix {} {}: the restart file's per-atom layout '{}' differs from this version's "
+               "'{}'; the file cannot be read by this version",
+               style, id, rec.signature, kDamageSignature);
+  nconverted = static_cast<bigint>(rec.values.at(0));
+}
+
+/* ----------------------------------------------------------------------
+   data files: section ID, one line per atom "atom-ID strain strain_max
+   n_active"; the count of converted atoms (global) is not stored
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::write_data_section_size(int, int &nx, int &ny)
+{
+  nx = atom->nlocal;
+  ny = kStateCols + 1;
+}
+
+void FixSPHDamage::write_data_section_pack(int, double **buf)
+{
+  for (int i = 0; i < atom->nlocal; i++) {
+    buf[i][0] = ubuf(atom->tag[i]).d;
+    for (int k = 0; k < kStateCols; k++) buf[i][1 + k] = state[i][k];
+  }
+}
+
+void FixSPHDamage::write_data_section_keyword(int, FILE *fp)
+{
+  error->warning(FLERR,
+                 "Fix {} {}: data files keep the strain history of every atom but not the "
+                 "count of converted atoms (f_{}[3]), which starts from 0 after read_data",
+                 style, id, id);
+  fmt::print(fp, "\n{}\n\n", id);
+}
+
+void FixSPHDamage::write_data_section(int, FILE *fp, int n, double **buf, int)
+{
+  for (int i = 0; i < n; i++)
+    fmt::print(fp, "{} {:.17g} {:.17g} {:.17g}\n", static_cast<tagint>(ubuf(buf[i][0]).i),
+               buf[i][1], buf[i][2], buf[i][3]);
+}
+
+bigint FixSPHDamage::read_data_skip_lines(char *)
+{
+  return -1;    // one line per atom of the data file
+}
+
+void FixSPHDamage::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
+{
+  const bool mapflag = atom->map_style == Atom::MAP_NONE;
+  if (mapflag) {
+    atom->map_init();
+    atom->map_set();
+  }
+  char *next = buf;
+  for (int l = 0; l < n; l++) {
+    char *eol = strchr(next, '\n');
+    if (eol) *eol = '\0';
+    const std::string line = utils::trim(utils::trim_comment(next));
+    next = eol ? eol + 1 : next + strlen(next);
+    const auto words = utils::split_words(line);
+    if (words.size() != kStateCols + 1)
+      error->all(FLERR,
+                 "Fix {} data section {}: expected 'atom-ID strain strain_max n_active', got "
+                 "'{}'",
+                 style, keyword, line);
+    const int i = atom->map(utils::tnumeric(FLERR, words[0], false, lmp) + id_offset);
+    if (i < 0 || i >= atom->nlocal) continue;
+    if (static_cast<int>(from_data.size()) < atom->nlocal) from_data.resize(atom->nlocal, 0);
+    from_data[i] = 1;
+    for (int k = 0; k < kStateCols; k++)
+      state[i][k] = utils::numeric(FLERR, words[1 + k], false, lmp);
+  }
+  if (mapflag) {
+    atom->map_delete();
+    atom->map_style = Atom::MAP_NONE;
+  }
+  if (!data_warned && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix {} {}: the count of converted atoms (f_{}[3]) is not in data files and "
+                   "starts from 0",
+                   style, id, id);
+  data_warned = true;
 }
 
 double FixSPHDamage::memory_usage()

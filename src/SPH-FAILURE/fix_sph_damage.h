@@ -47,6 +47,12 @@ class FixSPHDamage : public Fix {
   int maxsize_restart() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void write_data_section_size(int, int &, int &) override;
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
+  void read_data_section(char *, int, char *, tagint) override;
+  bigint read_data_skip_lines(char *) override;
   double compute_vector(int) override;
   double memory_usage() override;
 
@@ -66,6 +72,11 @@ class FixSPHDamage : public Fix {
   double **state;                   // per atom: strain, largest strain, activated flaws
   bigint nconverted;                // atoms converted so far
   int nmax_old;
+  bool data_warned;    // the data file's lost global state was named
+  // atoms whose state a data-file section gave: read_data resets the
+  // attributes of the atoms it created (set_arrays) after reading all sections
+  std::vector<char> from_data;
+  bool keep_data_state(int i);
 };
 
 }    // namespace LAMMPS_NS

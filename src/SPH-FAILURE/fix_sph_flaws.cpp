@@ -13,6 +13,7 @@
 #include "fix_sph_flaws.h"
 
 #include "sph_flaws.h"
+#include "sph_restart_blob.h"
 #include "sphfailure_links.h"
 
 #include "atom.h"
@@ -35,10 +36,12 @@ using namespace SPHFailure;
 
 FixSPHFlaws::FixSPHFlaws(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), seed(0), thickness(1.0), k_override(0.0), m_override(0.0), nbins(40),
-    seeded(0), capacity(0), nflaws(nullptr), flaws(nullptr), peratom(nullptr), nmax_old(0)
+    seeded(0), capacity(0), nflaws(nullptr), flaws(nullptr), peratom(nullptr), nmax_old(0),
+    data_strains(0), data_strains_read(0), data_warned(false)
 {
   restart_peratom = 1;
   restart_global = 1;
+  wd_section = 2;    // the flaws in data files: counts, then strains
   create_attribute = 1;    // atoms created later start without flaws
   peratom_flag = 1;
   size_peratom_cols = 2;
@@ -103,6 +106,7 @@ FixSPHFlaws::~FixSPHFlaws()
 
 void FixSPHFlaws::init()
 {
+  from_data.clear();
   if (!seeded) seed_all();
 }
 
@@ -308,8 +312,16 @@ void FixSPHFlaws::copy_arrays(int i, int j, int)
 
 void FixSPHFlaws::set_arrays(int i)
 {
+  if (keep_data_state(i)) return;
   nflaws[i] = 0.0;
   update_peratom(i);
+}
+
+bool FixSPHFlaws::keep_data_state(int i)
+{
+  if (i >= static_cast<int>(from_data.size()) || !from_data[i]) return false;
+  from_data[i] = 0;
+  return true;
 }
 
 int FixSPHFlaws::pack_exchange(int i, double *buf)
@@ -342,7 +354,13 @@ void FixSPHFlaws::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const int size = static_cast<int>(extra[nlocal][m]);
   const int n = static_cast<int>(extra[nlocal][m + 1]);
+  if (n < 0 || size != n + 2)
+    error->one(FLERR,
+               "Fix {} {}: restart file has {} values for an atom with {} flaws, this version "
+               "expects {}",
+               style, id, size - 1, n, n + 1);
   if (n > capacity) resize_capacity(n);
   nflaws[nlocal] = n;
   for (int c = 0; c < n; c++) flaws[nlocal][c] = extra[nlocal][m + 2 + c];
@@ -359,25 +377,42 @@ int FixSPHFlaws::maxsize_restart()
   return capacity + 2;
 }
 
+// version 2: the first layout with a signature
+static const char *kFlawsSignature = "sph/flaws 2 count:1 strains:count";
+
 // global: seeded flag, capacity, the distribution grid and curves
 void FixSPHFlaws::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  std::vector<double> list = {static_cast<double>(seeded), static_cast<double>(capacity),
-                              static_cast<double>(dist_eps.size())};
+  RestartRecord rec;
+  rec.signature = kFlawsSignature;
+  rec.values = {static_cast<double>(seeded), static_cast<double>(capacity),
+                static_cast<double>(dist_eps.size())};
   for (size_t b = 0; b < dist_eps.size(); b++) {
-    list.push_back(dist_eps[b]);
-    list.push_back(dist_seeded[b]);
-    list.push_back(dist_weibull[b]);
+    rec.values.push_back(dist_eps[b]);
+    rec.values.push_back(dist_seeded[b]);
+    rec.values.push_back(dist_weibull[b]);
   }
-  int size = static_cast<int>(list.size() * sizeof(double));
+  const std::string bytes = pack_record(rec);
+  int size = static_cast<int>(bytes.size());
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list.data(), sizeof(double), list.size(), fp);
+  fwrite(bytes.data(), 1, bytes.size(), fp);
 }
 
 void FixSPHFlaws::restart(char *buf)
 {
-  auto *list = (double *) buf;
+  RestartRecord rec;
+  if (!unpack_record(buf, rec))
+    error->all(FLERR,
+               "Fix {} {}: the restart file has no layout signature (written by an earlier "
+               "version of the fix); its flaws cannot be read safely by this version",
+               style, id);
+  if (rec.signature != kFlawsSignature)
+    error->all(FLERR,
+               "Fix {} {}: the restart file's per-atom layout '{}' differs from this version's "
+               "'{}'; the file cannot be read by this version",
+               style, id, rec.signature, kFlawsSignature);
+  const double *list = rec.values.data();
   seeded = static_cast<int>(list[0]);
   resize_capacity(static_cast<int>(list[1]));
   const int nb = static_cast<int>(list[2]);
@@ -393,6 +428,136 @@ void FixSPHFlaws::restart(char *buf)
     nbins = nb;
     size_array_rows = nb;
   }
+}
+
+/* ----------------------------------------------------------------------
+   data files: section ID with one line per atom "atom-ID count", then
+   section ID_strains with one line per flaw "atom-ID k strain" (k = 0 for
+   the weakest; the lines of an atom with many flaws would not fit the 256
+   characters read_data reads). The global distribution is not stored.
+------------------------------------------------------------------------- */
+
+void FixSPHFlaws::write_data_section_size(int mth, int &nx, int &ny)
+{
+  const int nlocal = atom->nlocal;
+  if (mth == 0) {
+    nx = nlocal;
+    ny = 2;
+    return;
+  }
+  nx = 0;
+  for (int i = 0; i < nlocal; i++) nx += count(i);
+  ny = 3;
+}
+
+void FixSPHFlaws::write_data_section_pack(int mth, double **buf)
+{
+  const int nlocal = atom->nlocal;
+  int r = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const double tag = ubuf(atom->tag[i]).d;
+    if (mth == 0) {
+      buf[i][0] = tag;
+      buf[i][1] = nflaws[i];
+      continue;
+    }
+    for (int c = 0; c < count(i); c++, r++) {
+      buf[r][0] = tag;
+      buf[r][1] = c;
+      buf[r][2] = flaws[i][c];
+    }
+  }
+}
+
+void FixSPHFlaws::write_data_section_keyword(int mth, FILE *fp)
+{
+  if (mth == 0)
+    error->warning(FLERR,
+                   "Fix {} {}: data files keep the flaws of every atom but not the global flaw "
+                   "distribution (f_{}), which reads 0 after read_data",
+                   style, id, id);
+  fmt::print(fp, "\n{}{}\n\n", id, mth == 0 ? "" : "_strains");
+}
+
+void FixSPHFlaws::write_data_section(int mth, FILE *fp, int n, double **buf, int)
+{
+  for (int i = 0; i < n; i++) {
+    const auto tag = static_cast<tagint>(ubuf(buf[i][0]).i);
+    if (mth == 0)
+      fmt::print(fp, "{} {}\n", tag, static_cast<int>(buf[i][1]));
+    else
+      fmt::print(fp, "{} {} {:.17g}\n", tag, static_cast<int>(buf[i][1]), buf[i][2]);
+  }
+}
+
+bigint FixSPHFlaws::read_data_skip_lines(char *keyword)
+{
+  if (std::string(keyword) == std::string(id) + "_strains") return data_strains;
+  return -1;    // counts: one line per atom of the data file
+}
+
+void FixSPHFlaws::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
+{
+  const bool strains = std::string(keyword) == std::string(id) + "_strains";
+  const bool mapflag = atom->map_style == Atom::MAP_NONE;
+  if (mapflag) {
+    atom->map_init();
+    atom->map_set();
+  }
+  // every rank reads every line: the counts give the same capacity everywhere
+  std::vector<std::vector<std::string>> rows;
+  char *next = buf;
+  int maxcount = 0;
+  for (int l = 0; l < n; l++) {
+    char *eol = strchr(next, '\n');
+    if (eol) *eol = '\0';
+    const std::string line = utils::trim(utils::trim_comment(next));
+    next = eol ? eol + 1 : next + strlen(next);
+    auto words = utils::split_words(line);
+    if (words.size() != (strains ? 3u : 2u))
+      error->all(FLERR, "Fix {} data section {}: expected '{}', got '{}'", style, keyword,
+                 strains ? "atom-ID k strain" : "atom-ID count", line);
+    if (!strains) {
+      const int c = utils::inumeric(FLERR, words[1], false, lmp);
+      if (c < 0) error->all(FLERR, "Fix {} data section {}: negative count in '{}'", style, keyword, line);
+      maxcount = std::max(maxcount, c);
+      data_strains += c;
+    }
+    rows.push_back(std::move(words));
+  }
+  if (!strains && maxcount > capacity) resize_capacity(maxcount);
+  for (const auto &w : rows) {
+    const int i = atom->map(utils::tnumeric(FLERR, w[0], false, lmp) + id_offset);
+    if (i < 0 || i >= atom->nlocal) continue;
+    if (static_cast<int>(from_data.size()) < atom->nlocal) from_data.resize(atom->nlocal, 0);
+    from_data[i] = 1;
+    if (!strains) {
+      nflaws[i] = utils::inumeric(FLERR, w[1], false, lmp);
+    } else {
+      const int c = utils::inumeric(FLERR, w[1], false, lmp);
+      if (c < 0 || c >= count(i))
+        error->one(FLERR, "Fix {} data section {}: flaw {} of atom {} beyond its count {}", style,
+                   keyword, c, w[0], count(i));
+      flaws[i][c] = utils::numeric(FLERR, w[2], false, lmp);
+    }
+    update_peratom(i);
+  }
+  // flaws read from a data file are not seeded again
+  seeded = 1;
+  if (strains) {
+    data_strains_read += n;
+    if (data_strains_read >= data_strains) data_strains = data_strains_read = 0;
+  }
+  if (mapflag) {
+    atom->map_delete();
+    atom->map_style = Atom::MAP_NONE;
+  }
+  if (!data_warned && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix {} {}: the global flaw distribution (f_{}) is not in data files and "
+                   "reads 0",
+                   style, id, id);
+  data_warned = true;
 }
 
 double FixSPHFlaws::memory_usage()

@@ -37,6 +37,12 @@ class FixSPHFlaws : public Fix {
   int maxsize_restart() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void write_data_section_size(int, int &, int &) override;
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
+  void read_data_section(char *, int, char *, tagint) override;
+  bigint read_data_skip_lines(char *) override;
   double compute_array(int, int) override;
   double memory_usage() override;
 
@@ -56,11 +62,17 @@ class FixSPHFlaws : public Fix {
   double **peratom;    // [count, weakest] for output
   std::vector<double> dist_eps, dist_seeded, dist_weibull;
   int nmax_old;
+  bigint data_strains, data_strains_read;    // strain lines of the data file's second section
+  bool data_warned;                         // the data file's lost global state was named
 
   void seed_all();
   void resize_capacity(int);
   void update_peratom(int i);
   void build_distribution(const std::vector<double> &kv, const std::vector<double> &m);
+  // atoms whose state a data-file section gave: read_data resets the
+  // attributes of the atoms it created (set_arrays) after reading all sections
+  std::vector<char> from_data;
+  bool keep_data_state(int i);
 };
 
 }    // namespace LAMMPS_NS

@@ -21,6 +21,7 @@
 #include "fix_sph_solid.h"
 
 #include "sph_constitutive.h"
+#include "sph_restart_blob.h"
 #include "sph_solid_math.h"
 #include "sphfailure_links.h"
 
@@ -58,14 +59,17 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), configured(false), in_setup(false), list(nullptr), active(ALWAYS),
     evolved_h(nullptr), vgrad_next(nullptr),
     dhsml(nullptr), dstress(nullptr), eps_p_old(nullptr), damage_pred(nullptr),
+    eps_p_pred(nullptr), eps_p_rate_pred(nullptr),
     yield_cache(nullptr), have_pred(0), swapped(false), dt_step(0.0)
 {
   time_integrate = 1;
+  wd_section = 1;    // the per-atom state in data files (write_data)
   create_attribute = 1;    // atoms created later get their initial state at the next run
   restart_peratom = 1;
   restart_global = 1;
   hmin_ratio = 0.0;
   hmax_ratio = 1.0;
+  hmin_given = hmax_given = false;
   cfl = 0.0;
   dtmax = 0.0;
   comm_mode = COMM_STATE;
@@ -131,9 +135,11 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
         if (v < 0.0 || v > 1.0)
           error->all(FLERR, "Fix {} keyword hmin: expected a ratio in [0, 1], got {}", style, v);
         hmin_ratio = v;
+        hmin_given = true;
       } else if (key == "hmax") {
         if (v < 1.0) error->all(FLERR, "Fix {} keyword hmax: expected a ratio >= 1, got {}", style, v);
         hmax_ratio = v;
+        hmax_given = true;
       } else if (key == "cfl") {
         if (v <= 0.0 || v > 1.0)
           error->all(FLERR, "Fix {} keyword cfl: expected a number in (0, 1], got {}", style, v);
@@ -165,6 +171,8 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
   add_field("sph:vest", &vest, 3, EXCHANGE | RESTART | GHOST);
   add_field("sph:eps_p_old", &eps_p_old, EXCHANGE);
   add_field("sph:damage_pred", &damage_pred, EXCHANGE | RESTART);
+  add_field("sph:eps_p_pred", &eps_p_pred, EXCHANGE | RESTART);
+  add_field("sph:eps_p_rate_pred", &eps_p_rate_pred, EXCHANGE | RESTART);
   add_field("sph:yield", &yield_cache, EXCHANGE | RESTART);
   // derived
   add_field("sph:pressure", &pressure, GHOST);
@@ -322,6 +330,7 @@ void FixSPHSolid::init()
     error->all(FLERR, "Fix {} requires pair_style sph/solid (it configures what this fix "
                "integrates and communicates)", style);
   configured = false;    // the next initialisation configures again
+  from_data.clear();
   if (physics.summation) neighbor->add_request(this);
   reset_dt();
 }
@@ -416,6 +425,30 @@ void FixSPHSolid::prepare()
   }
 
   const int ntypes = atom->ntypes;
+  warn_unused_restart_fixes();
+  check_restart_materials();
+  if (static_cast<int>(data_hcap.size()) == ntypes + 1) {
+    // limits read from a data file (the owners of each type's atoms know them)
+    std::vector<double> cap(ntypes + 1, 0.0), floor(ntypes + 1, 0.0);
+    MPI_Allreduce(data_hcap.data(), cap.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+    MPI_Allreduce(data_hfloor.data(), floor.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+    data_hcap.clear();
+    data_hfloor.clear();
+    double cap_all = 0.0, floor_all = 0.0;
+    for (int t = 1; t <= ntypes; t++) {
+      cap_all = MAX(cap_all, cap[t]);
+      floor_all = MAX(floor_all, floor[t]);
+    }
+    // types without atoms take the largest limits, as at a first run
+    if (cap_all > 0.0) {
+      hcap.assign(ntypes + 1, 0.0);
+      hfloor.assign(ntypes + 1, 0.0);
+      for (int t = 1; t <= ntypes; t++) {
+        hcap[t] = cap[t] > 0.0 ? cap[t] : cap_all;
+        hfloor[t] = cap[t] > 0.0 ? floor[t] : floor_all;
+      }
+    }
+  }
   if (static_cast<int>(hcap.size()) != ntypes + 1) {
     // the cap (and so the neighbour cutoff) is set at the first run and then
     // kept, so that it does not ratchet up from run to run
@@ -663,7 +696,12 @@ void FixSPHSolid::swap_predicted_state()
     }
   }
   for (int i = 0; i < nlocal; i++)
-    if ((mask[i] & groupbit) && h_pred[i] > 0.0) std::swap(damage[i], damage_pred[i]);
+    if ((mask[i] & groupbit) && h_pred[i] > 0.0) {
+      std::swap(damage[i], damage_pred[i]);
+      // G and Y of the evaluation depend on the plastic strain and its rate
+      std::swap(eps_p[i], eps_p_pred[i]);
+      std::swap(eps_p_rate[i], eps_p_rate_pred[i]);
+    }
   swapped = !swapped;
 }
 
@@ -783,6 +821,8 @@ void FixSPHSolid::final_integrate()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     clamp_h(i);
+    eps_p_pred[i] = eps_p[i];
+    eps_p_rate_pred[i] = eps_p_rate[i];
     if (strength) plastic_update(i, dtv);
   }
   have_pred = 1;
@@ -860,11 +900,19 @@ void FixSPHSolid::copy_arrays(int i, int j, int)
 
 void FixSPHSolid::set_arrays(int i)
 {
+  if (keep_data_state(i)) return;
   for (auto &f : fields) {
     double *b = base(f.vec, f.arr);
     for (int k = 0; k < f.ncomp; k++) b[(size_t) i * f.ncomp + k] = 0.0;
   }
   rho[i] = kUnset;
+}
+
+bool FixSPHSolid::keep_data_state(int i)
+{
+  if (i >= static_cast<int>(from_data.size()) || !from_data[i]) return false;
+  from_data[i] = 0;
+  return true;
 }
 
 int FixSPHSolid::pack_exchange(int i, double *buf)
@@ -912,33 +960,324 @@ int FixSPHSolid::maxsize_restart()
   return field_size(RESTART, false) + 1;
 }
 
+/* ----------------------------------------------------------------------
+   layout of restart and data files: the RESTART fields in table order,
+   named as in data files (the predicted values of an evolved quantity
+   are pred_NAME)
+------------------------------------------------------------------------- */
+
+std::vector<std::pair<std::string, const FixSPHSolid::Field *>> FixSPHSolid::file_fields() const
+{
+  std::vector<std::pair<std::string, const Field *>> out;
+  for (const auto &f : fields) {
+    if (!(f.flags & RESTART)) continue;
+    std::string name = f.name;
+    if (utils::strmatch(name, "^sph:")) name = name.substr(4);
+    for (const auto &q : evolved)
+      if (f.arr == &q.pred) name = std::string("pred_") + q.name;
+    out.emplace_back(name, &f);
+  }
+  return out;
+}
+
+// version 2: the first layout with a signature
+std::string FixSPHSolid::restart_signature() const
+{
+  std::string sig = "sph/solid 2";
+  for (const auto &nf : file_fields()) sig += fmt::format(" {}:{}", nf.first, nf.second->ncomp);
+  return sig;
+}
+
+// a fingerprint of a material block: every key and value, the models and units
+static std::string material_fingerprint(const Material &m)
+{
+  auto items = m.params.items();
+  std::sort(items.begin(), items.end());
+  std::string text = m.name + "|" + m.eos_name + "|" + m.strength_name + "|" + m.units;
+  for (const auto &kv : items) text += fmt::format("|{}={:.17g}", kv.first, kv.second);
+  return fmt::format("{:016x}", fnv1a(text));
+}
+
 void FixSPHSolid::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  // have_pred, ntypes, then hcap[1..ntypes], hfloor[1..ntypes]
-  std::vector<double> list;
+  // values: have_pred, hmin_ratio, hmax_ratio, ntypes, hcap[1..ntypes], hfloor[1..ntypes]
+  // strings: per type "material fingerprint" (or "NULL") of the last run
+  RestartRecord rec;
+  rec.signature = restart_signature();
   const int ntypes = static_cast<int>(hcap.size()) - 1;
-  list.push_back(have_pred);
-  list.push_back(ntypes > 0 ? ntypes : 0);
-  for (int t = 1; t <= ntypes; t++) list.push_back(hcap[t]);
-  for (int t = 1; t <= ntypes; t++) list.push_back(hfloor[t]);
-  int size = static_cast<int>(list.size() * sizeof(double));
+  rec.values = {static_cast<double>(have_pred), hmin_ratio, hmax_ratio,
+                static_cast<double>(ntypes > 0 ? ntypes : 0)};
+  for (int t = 1; t <= ntypes; t++) rec.values.push_back(hcap[t]);
+  for (int t = 1; t <= ntypes; t++) rec.values.push_back(hfloor[t]);
+  if (physics.materials && physics.materials->assigned()) {
+    for (int t = 1; t <= physics.materials->ntypes(); t++) {
+      const Material *m = physics.materials->of_type(t);
+      rec.strings.push_back(m ? m->name + " " + material_fingerprint(*m) : std::string("NULL"));
+    }
+  }
+  const std::string bytes = pack_record(rec);
+  int size = static_cast<int>(bytes.size());
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list.data(), sizeof(double), list.size(), fp);
+  fwrite(bytes.data(), 1, bytes.size(), fp);
 }
 
 void FixSPHSolid::restart(char *buf)
 {
-  auto *list = (double *) buf;
-  have_pred = static_cast<int>(list[0]);
-  list++;
-  const int ntypes = static_cast<int>(list[0]);
-  if (ntypes <= 0) return;
-  hcap.assign(ntypes + 1, 0.0);
-  hfloor.assign(ntypes + 1, 0.0);
-  for (int t = 1; t <= ntypes; t++) {
-    hcap[t] = list[t];
-    hfloor[t] = list[ntypes + t];
+  RestartRecord rec;
+  if (!unpack_record(buf, rec))
+    error->all(FLERR,
+               "Fix {} {}: the restart file has no layout signature (written by an earlier "
+               "version of the fix); its per-atom state cannot be read safely by this version",
+               style, id);
+  const std::string expected = restart_signature();
+  if (rec.signature != expected)
+    error->all(FLERR,
+               "Fix {} {}: the restart file's per-atom layout '{}' differs from this version's "
+               "'{}'; the file cannot be read by this version",
+               style, id, rec.signature, expected);
+  have_pred = static_cast<int>(rec.values[0]);
+  const double old_hmin = rec.values[1], old_hmax = rec.values[2];
+  const int ntypes = static_cast<int>(rec.values[3]);
+  if (ntypes > 0) {
+    hcap.assign(ntypes + 1, 0.0);
+    hfloor.assign(ntypes + 1, 0.0);
+    for (int t = 1; t <= ntypes; t++) {
+      hcap[t] = rec.values[3 + t];
+      hfloor[t] = rec.values[3 + ntypes + t];
+    }
+    if (comm->me == 0) {
+      if (hmax_given && hmax_ratio != old_hmax)
+        error->warning(FLERR,
+                       "Fix {} {}: keyword hmax {} differs from the restart file's {}: the "
+                       "smoothing-length caps of the restart file (fixed at its first run) are "
+                       "kept, hmax has no effect",
+                       style, id, hmax_ratio, old_hmax);
+      if (hmin_given && hmin_ratio != old_hmin)
+        error->warning(FLERR,
+                       "Fix {} {}: keyword hmin {} differs from the restart file's {}: the "
+                       "smoothing-length floors of the restart file (fixed at its first run) are "
+                       "kept, hmin has no effect",
+                       style, id, hmin_ratio, old_hmin);
+    }
+  }
+  restart_materials = rec.strings;
+}
+
+// after read_restart: the materials of the run against those of the restart file
+void FixSPHSolid::check_restart_materials()
+{
+  if (restart_materials.empty()) return;
+  const MaterialTable &table = *physics.materials;
+  if (comm->me == 0) {
+    const int n = std::min(table.ntypes(), static_cast<int>(restart_materials.size()));
+    for (int t = 1; t <= n; t++) {
+      const Material *m = table.of_type(t);
+      const std::string now = m ? m->name + " " + material_fingerprint(*m) : std::string("NULL");
+      const std::string &then = restart_materials[t - 1];
+      if (now == then) continue;
+      const std::string then_name = utils::split_words(then)[0];
+      const std::string now_name = m ? m->name : std::string("NULL");
+      if (then_name != now_name)
+        error->warning(FLERR,
+                       "Fix {} {}: atom type {} was material {} in the restart file and is {} "
+                       "now: the restored state belongs to the other material",
+                       style, id, t, then_name, now_name);
+      else
+        error->warning(FLERR,
+                       "Fix {} {}: the material block of {} (type {}) differs from the one of "
+                       "the run that wrote the restart file (parameters changed in {}): the "
+                       "continued run uses the new parameters",
+                       style, id, now_name, t, table.file());
+    }
+  }
+  restart_materials.clear();
+}
+
+/* ----------------------------------------------------------------------
+   fixes of this package in the restart file that were not re-declared
+   (another ID or style): LAMMPS only lists them as unused, name the state
+   that is dropped. Called from prepare(), i.e. in the pair's init_style,
+   before modify->init() discards the restart information.
+------------------------------------------------------------------------- */
+
+namespace {
+// the stored fix information of read_restart is protected in Modify: read
+// it through pointers to members taken in a derived class
+struct RestartFixInfo : public Modify {
+  static char **Modify::*ids(bool global)
+  {
+    return global ? &RestartFixInfo::id_restart_global : &RestartFixInfo::id_restart_peratom;
+  }
+  static char **Modify::*styles(bool global)
+  {
+    return global ? &RestartFixInfo::style_restart_global : &RestartFixInfo::style_restart_peratom;
+  }
+  static int *Modify::*used(bool global)
+  {
+    return global ? &RestartFixInfo::used_restart_global : &RestartFixInfo::used_restart_peratom;
+  }
+};
+}    // namespace
+
+void FixSPHSolid::warn_unused_restart_fixes()
+{
+  if (comm->me != 0) return;
+  std::vector<std::string> seen;
+  for (bool global : {false, true}) {
+    const int n = global ? modify->nfix_restart_global : modify->nfix_restart_peratom;
+    char **ids = modify->*RestartFixInfo::ids(global);
+    char **styles = modify->*RestartFixInfo::styles(global);
+    int *used = modify->*RestartFixInfo::used(global);
+    for (int i = 0; i < n; i++) {
+      if (used[i]) continue;
+      const std::string fstyle = styles[i], fid = ids[i];
+      std::string what;
+      if (fstyle == "sph/solid")
+        what = "the SPH state of every atom (density, energy, smoothing length, deviatoric "
+               "stress, plastic strain, damage, predicted state) and the smoothing-length limits";
+      else if (fstyle == "sph/flaws")
+        what = "the flaws of every atom (count and activation strains) and the flaw "
+               "distribution (a new fix sph/flaws seeds new flaws)";
+      else if (fstyle == "sph/damage")
+        what = "the damage strain history of every atom (strain, largest strain, activated "
+               "flaws) and the count of converted atoms";
+      else
+        continue;
+      if (std::find(seen.begin(), seen.end(), fid) != seen.end()) continue;
+      seen.push_back(fid);
+      error->warning(FLERR,
+                     "Fix {} with ID '{}' of the restart file is not re-declared (no fix with "
+                     "this ID and style), its state is dropped: {}. Re-declare it as 'fix {} "
+                     "GROUP {} ...' to keep it",
+                     fstyle, fid, what, fid, fstyle);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   data files (write_data; read_data ... fix ID NULL ID): section ID, one
+   line per atom and field, "atom-ID field values...", the fields of the
+   restart files and "hlimits hmax hmin" (the smoothing-length limits of
+   the atom's type). Lines stay below the 256 characters read_data reads.
+------------------------------------------------------------------------- */
+
+void FixSPHSolid::write_data_section_size(int, int &nx, int &ny)
+{
+  nx = atom->nlocal;
+  ny = 1 + field_size(RESTART, false) + 2;
+}
+
+void FixSPHSolid::write_data_section_pack(int, double **buf)
+{
+  const int nlocal = atom->nlocal;
+  const bool limits = static_cast<int>(hcap.size()) == atom->ntypes + 1;
+  for (int i = 0; i < nlocal; i++) {
+    buf[i][0] = ubuf(atom->tag[i]).d;
+    const int m = 1 + pack_fields(i, &buf[i][1], RESTART, false);
+    const int t = atom->type[i];
+    buf[i][m] = limits ? hcap[t] : 0.0;
+    buf[i][m + 1] = limits ? hfloor[t] : 0.0;
+  }
+}
+
+void FixSPHSolid::write_data_section_keyword(int, FILE *fp)
+{
+  // LAMMPS data files hold no time step: name the adaptive one
+  if (cfl > 0.0)
+    error->warning(FLERR,
+                   "Fix {} {}: data files do not hold the adaptive time step (dt = {:.17g}); "
+                   "give it with 'timestep' after read_data to continue this run exactly",
+                   style, id, update->dt);
+  fmt::print(fp, "\n{}\n\n", id);
+}
+
+void FixSPHSolid::write_data_section(int, FILE *fp, int n, double **buf, int)
+{
+  const auto layout = file_fields();
+  for (int i = 0; i < n; i++) {
+    const auto tag = static_cast<tagint>(ubuf(buf[i][0]).i);
+    int m = 1;
+    for (const auto &nf : layout) {
+      std::string line = fmt::format("{} {}", tag, nf.first);
+      for (int k = 0; k < nf.second->ncomp; k++) line += fmt::format(" {:.17g}", buf[i][m++]);
+      fmt::print(fp, "{}\n", line);
+    }
+    fmt::print(fp, "{} hlimits {:.17g} {:.17g}\n", tag, buf[i][m], buf[i][m + 1]);
+  }
+}
+
+bigint FixSPHSolid::read_data_skip_lines(char *)
+{
+  return atom->natoms * static_cast<bigint>(file_fields().size() + 1);
+}
+
+void FixSPHSolid::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
+{
+  const auto layout = file_fields();
+  const int ntypes = atom->ntypes;
+  if (static_cast<int>(data_hcap.size()) != ntypes + 1) {
+    data_hcap.assign(ntypes + 1, 0.0);
+    data_hfloor.assign(ntypes + 1, 0.0);
+  }
+  const bool mapflag = atom->map_style == Atom::MAP_NONE;
+  if (mapflag) {
+    atom->map_init();
+    atom->map_set();
+  }
+  // offset of each field in the packed restart values
+  std::vector<int> offset;
+  int total = 0;
+  for (const auto &nf : layout) {
+    offset.push_back(total);
+    total += nf.second->ncomp;
+  }
+  std::vector<double> values(total);
+  char *next = buf;
+  for (int l = 0; l < n; l++) {
+    char *eol = strchr(next, '\n');
+    if (eol) *eol = '\0';
+    const std::string line = utils::trim(utils::trim_comment(next));
+    next = eol ? eol + 1 : next + strlen(next);
+    auto words = utils::split_words(line);
+    if (words.size() < 2)
+      error->all(FLERR, "Fix {} data section {}: expected 'atom-ID field values...', got '{}'",
+                 style, keyword, line);
+    const tagint itag = utils::tnumeric(FLERR, words[0], false, lmp) + id_offset;
+    const std::string &name = words[1];
+    int ncomp = 2, which = -1;
+    if (name != "hlimits") {
+      for (size_t f = 0; f < layout.size(); f++)
+        if (layout[f].first == name) which = static_cast<int>(f);
+      if (which < 0)
+        error->all(FLERR,
+                   "Fix {} data section {}: unknown field '{}' in line '{}' (a data file of "
+                   "another version of the fix?)",
+                   style, keyword, name, line);
+      ncomp = layout[which].second->ncomp;
+    }
+    if (static_cast<int>(words.size()) != ncomp + 2)
+      error->all(FLERR, "Fix {} data section {}: field {} needs {} values, line '{}' has {}",
+                 style, keyword, name, ncomp, line, words.size() - 2);
+    // a data file written before the first run has no predicted state yet
+    if (name == "pred_h" && utils::numeric(FLERR, words[2], false, lmp) > 0.0) have_pred = 1;
+    const int i = atom->map(itag);
+    if (i < 0 || i >= atom->nlocal) continue;
+    if (static_cast<int>(from_data.size()) < atom->nlocal) from_data.resize(atom->nlocal, 0);
+    from_data[i] = 1;
+    if (which < 0) {
+      const int t = atom->type[i];
+      data_hcap[t] = MAX(data_hcap[t], utils::numeric(FLERR, words[2], false, lmp));
+      data_hfloor[t] = MAX(data_hfloor[t], utils::numeric(FLERR, words[3], false, lmp));
+      continue;
+    }
+    const Field &f = *layout[which].second;
+    double *dst = base(f.vec, f.arr) + (size_t) i * f.ncomp;
+    for (int k = 0; k < f.ncomp; k++) dst[k] = utils::numeric(FLERR, words[2 + k], false, lmp);
+  }
+  if (mapflag) {
+    atom->map_delete();
+    atom->map_style = Atom::MAP_NONE;
   }
 }
 

@@ -18,6 +18,7 @@ FixStyle(sph/solid,FixSPHSolid);
 
 #include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -49,6 +50,12 @@ class FixSPHSolid : public Fix, public SPHFailure::SolidState {
   int maxsize_restart() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void write_data_section_size(int, int &, int &) override;
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
+  void read_data_section(char *, int, char *, tagint) override;
+  bigint read_data_skip_lines(char *) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
@@ -131,6 +138,9 @@ class FixSPHSolid : public Fix, public SPHFailure::SolidState {
   double **dstress;
   double *eps_p_old;
   double *damage_pred;    // damage of the last force evaluation (damage evolves after it)
+  // plastic strain and its rate of the last force evaluation (the predictor's
+  // radial return; the corrector's return follows the evaluation)
+  double *eps_p_pred, *eps_p_rate_pred;
   double *yield_cache;    // yield stress of the last force evaluation
   int have_pred;    // 1 once a step has been taken (also read from restarts)
   bool swapped;
@@ -166,6 +176,23 @@ class FixSPHSolid : public Fix, public SPHFailure::SolidState {
   double dtv, dtf;
   double dt_step;
   int nmax_old;
+
+  // restart files and data files
+  bool hmin_given, hmax_given;
+  // the fields of restart and data files, in order, with their file names
+  std::vector<std::pair<std::string, const Field *>> file_fields() const;
+  std::string restart_signature() const;
+  // per type "name fingerprint" of the material of the restart file, checked
+  // against the table at the next prepare()
+  std::vector<std::string> restart_materials;
+  void check_restart_materials();
+  void warn_unused_restart_fixes();
+  // smoothing-length limits read from a data file (per type, local maxima)
+  std::vector<double> data_hcap, data_hfloor;
+  // atoms whose state a data-file section gave: read_data resets the
+  // attributes of the atoms it created (set_arrays) after reading all sections
+  std::vector<char> from_data;
+  bool keep_data_state(int i);
 };
 
 }    // namespace LAMMPS_NS
