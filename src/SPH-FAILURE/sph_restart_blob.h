@@ -88,10 +88,10 @@ inline bool unpack_record(const char *buf, RestartRecord &r)
 // FNV-1a, 64 bit: a fingerprint of a material block, not a security hash
 inline uint64_t fnv1a(const std::string &s)
 {
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = 0xcbf29ce484222325ull;    // FNV offset basis
   for (unsigned char c : s) {
     h ^= c;
-    h *= 1099511628211ull;
+    h *= 0x100000001b3ull;    // FNV prime
   }
   return h;
 }
