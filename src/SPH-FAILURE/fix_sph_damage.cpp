@@ -33,6 +33,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -64,6 +65,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   const int ntypes = atom->ntypes;
   convert_to.assign(ntypes + 1, 0);
   damaged_type.assign(ntypes + 1, 0);
+  std::vector<std::pair<int, int>> pairs;    // (type, damaged type) in the order given
 
   int iarg = 3;
   while (iarg < narg) {
@@ -81,7 +83,11 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
         if (from == to)
           error->all(FLERR, "Fix {} keyword convert: type {} cannot convert to itself", style,
                      from);
+        if (convert_to[from])
+          error->all(FLERR, "Fix {} keyword convert: type {} is given twice (to types {} and {})",
+                     style, from, convert_to[from], to);
         convert_to[from] = to;
+        pairs.emplace_back(from, to);
         damaged_type[to] = 1;
         npairs++;
         iarg += 2;
@@ -135,6 +141,15 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   if (flaws_id.empty())
     error->all(FLERR, "Fix {}: keyword 'flaws FIX_ID' (the ID of a fix sph/flaws) is required",
                style);
+  // a damaged type is fully damaged (D = 1) and grows no damage, so it
+  // would never convert again; a chain or a cycle (1 -> 2 -> 1) would
+  // instead make the source type itself a damaged species at D = 1
+  for (const auto &p : pairs)
+    if (convert_to[p.second])
+      error->all(FLERR,
+                 "Fix {} keyword convert: type {} is the damaged type of type {} and cannot itself "
+                 "convert (to type {})",
+                 style, p.second, p.first, convert_to[p.second]);
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -157,6 +172,21 @@ int FixSPHDamage::setmask()
 
 void FixSPHDamage::init()
 {
+  // each fix grows the damage of its atoms: two on one atom double the rate
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  for (const auto *other : modify->get_fix_by_style("^sph/damage$")) {
+    if (other == this) continue;
+    bigint shared = 0, shared_all = 0;
+    for (int i = 0; i < nlocal; i++)
+      if ((mask[i] & groupbit) && (mask[i] & other->groupbit)) shared++;
+    MPI_Allreduce(&shared, &shared_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (shared_all > 0)
+      error->all(FLERR,
+                 "Fix {} '{}' and fix {} '{}' both act on {} atoms: each fix grows the damage of its "
+                 "atoms, so on these it would grow twice as fast (use one fix sph/damage per atom)",
+                 style, id, other->style, other->id, shared_all);
+  }
   flawfix = dynamic_cast<FixSPHFlaws *>(modify->get_fix_by_id(flaws_id));
   if (!flawfix || strcmp(flawfix->style, "sph/flaws") != 0)
     error->all(FLERR, "Fix {} keyword flaws: '{}' is not the ID of a fix sph/flaws", style,

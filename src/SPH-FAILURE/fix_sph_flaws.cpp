@@ -72,6 +72,10 @@ FixSPHFlaws::FixSPHFlaws(LAMMPS *lmp, int narg, char **arg) :
       if (k_override <= 0.0 || m_override <= 0.0)
         error->all(FLERR, "Fix {} keyword weibull: K and M must be > 0, got {} {}", style,
                    k_override, m_override);
+      // the range of moduli the flaw model represents (sph_flaws.h)
+      if (m_override < kWeibullMinM || m_override > kWeibullMaxM)
+        error->all(FLERR, "Fix {} keyword weibull: M must be in [{}, {}] (the Weibull modulus), "
+                   "got {}", style, kWeibullMinM, kWeibullMaxM, m_override);
       iarg += 3;
     } else if (key == "bins") {
       nbins = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);

@@ -30,6 +30,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
@@ -317,6 +318,11 @@ void FixSPHSolid::init()
 {
   if (modify->get_fix_by_style("^sph/solid").size() > 1)
     error->all(FLERR, "Only one fix {} may be defined", style);
+  // the predictor-corrector and the rates of the pair are one Verlet step;
+  // rRESPA would call neither at its inner levels
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix {} cannot be used with run_style {} (use run_style verlet)", style,
+               update->integrate_style);
   // step 2 of the initialisation order (sph_solid_state.h) must have run
   if (!configured)
     error->all(FLERR, "Fix {} requires pair_style sph/solid (it configures what this fix "
@@ -396,8 +402,10 @@ void FixSPHSolid::prepare()
     if (init_damage.given) evaluate_init(init_damage, vd.data(), "damage");
     evaluate_init(init_h, vh.data(), "h");
     int nbad = 0;
+    std::vector<char> fresh(nlocal, 0);    // atoms given their state now
     for (int i = 0; i < nlocal; i++) {
       if (rho[i] != kUnset) continue;
+      fresh[i] = 1;
       const auto *mat = table.of_type(type[i]);
       const double r0 = mat ? mat->rho0 : 1.0;
       rho[i] = init_rho.given ? vrho[i] : r0;
@@ -413,6 +421,7 @@ void FixSPHSolid::prepare()
     if (nbad_all)
       error->all(FLERR, "Fix {}: {} atoms got a non-positive initial rho or h, a non-finite e or a damage outside [0, 1]",
                  style, nbad_all);
+    check_volumes(fresh);
   }
 
   const int ntypes = atom->ntypes;
@@ -438,6 +447,50 @@ void FixSPHSolid::prepare()
   }
   for (int i = 0; i < nlocal; i++) clamp_h(i);
   configured = true;
+}
+
+/* ----------------------------------------------------------------------
+   the per-atom volume m / rho of the atoms that were just given a state
+   against the spacing that their smoothing length implies, (h / 1.3)^d:
+   h = 1.3 dx is the usual choice (that of the examples; 1.2 to 1.5 in the
+   literature), and a factor 4 admits h from 0.65 to 2.6 dx in 2-d and from
+   0.82 to 2.1 dx in 3-d.  Beyond it the masses do not belong to the
+   lattice (e.g. atom_style sphere's default masses, or a wrong mass
+   command): the densities are then wrong by that factor, or the particles
+   barely interact.  The mean of each type is compared; legal, so a WARNING.
+------------------------------------------------------------------------- */
+
+void FixSPHSolid::check_volumes(const std::vector<char> &fresh)
+{
+  static constexpr double kSpacingPerH = 1.3, kVolumeFactor = 4.0;
+  const int nlocal = atom->nlocal;
+  const int ntypes = atom->ntypes;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int dim = domain->dimension;
+  // per type: atoms, sum of m / rho, sum of (h / 1.3)^d
+  std::vector<double> loc(3 * (ntypes + 1), 0.0), all(3 * (ntypes + 1), 0.0);
+  for (int i = 0; i < nlocal; i++) {
+    if (!fresh[i] || !physics.materials->of_type(type[i])) continue;
+    const int t = type[i];
+    loc[3 * t] += 1.0;
+    loc[3 * t + 1] += (rmass ? rmass[i] : mass[t]) / rho[i];
+    loc[3 * t + 2] += std::pow(hsml[i] / kSpacingPerH, dim);
+  }
+  MPI_Allreduce(loc.data(), all.data(), 3 * (ntypes + 1), MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me != 0) return;
+  for (int t = 1; t <= ntypes; t++) {
+    if (all[3 * t] == 0.0) continue;
+    const double vol = all[3 * t + 1] / all[3 * t], vh = all[3 * t + 2] / all[3 * t];
+    const double ratio = vol > vh ? vol / vh : vh / vol;
+    if (ratio > kVolumeFactor)
+      error->warning(FLERR,
+                     "Fix {}: type {}: per-atom volume m/rho = {:.3g} but the smoothing length "
+                     "implies (h/1.3)^{} = {:.3g}, a factor {:.3g} apart (more than {}): check "
+                     "the mass against rho0 and the lattice spacing",
+                     style, t, vol, dim, vh, ratio, kVolumeFactor);
+  }
 }
 
 void FixSPHSolid::clamp_h(int i)
@@ -644,6 +697,54 @@ void FixSPHSolid::setup(int vflag)
 {
   post_force(vflag);
   if (swapped) swap_predicted_state();
+  check_setup_step();
+}
+
+/* ----------------------------------------------------------------------
+   the first step of a run: with cfl, a run that has not taken a step yet
+   starts from the Courant step of its initial state (not from the
+   timestep command); continued runs and restarts keep the step of the last
+   end_of_step, so that they continue as one run.  A step above the
+   Courant limit (factor 1) is unstable: warn.
+------------------------------------------------------------------------- */
+
+void FixSPHSolid::check_setup_step()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  bigint n = 0, nall = 0;
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & groupbit) && physics.materials->of_type(type[i])) n++;
+  MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall == 0) {
+    if (cfl > 0.0)
+      error->all(FLERR,
+                 "Fix {} keyword cfl: the fix group '{}' has no atoms with a material, so no atom "
+                 "limits the adaptive time step",
+                 style, group->names[igroup]);
+    if (comm->me == 0)
+      error->warning(FLERR, "Fix {}: the fix group '{}' has no atoms with a material: the fix "
+                     "integrates nothing", style, group->names[igroup]);
+    return;
+  }
+  const double limit = courant_limit();
+  if (!std::isfinite(limit)) return;    // nothing limits the step (at rest, no sound speed)
+  if (cfl > 0.0 && !have_pred) {
+    double dtnew = cfl * limit;
+    if (dtmax > 0.0) dtnew = MIN(dtnew, dtmax);
+    if (!(dtnew > 0.0))
+      error->all(FLERR, "Fix {}: adaptive time step became {} (check the state for NaN)", style,
+                 dtnew);
+    if (dtnew != update->dt) change_dt(dtnew, true);
+  }
+  if (update->dt > limit && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix {}: the time step {} exceeds the Courant limit {:.6g} of the state at the "
+                   "start of the run (h / (c (1 + 1.2 alpha) + 1.2 beta h |div v|) or sqrt(h / |a|), "
+                   "the smallest over the atoms); a stable run needs about 0.3 of it: use a smaller "
+                   "timestep or keyword cfl",
+                   style, update->dt, limit);
 }
 
 void FixSPHSolid::swap_predicted_state()
@@ -797,6 +898,19 @@ void FixSPHSolid::final_integrate()
 void FixSPHSolid::end_of_step()
 {
   if (cfl <= 0.0) return;
+  double dtnew = cfl * courant_limit();
+  if (dtmax > 0.0) dtnew = MIN(dtnew, dtmax);
+  if (std::isinf(dtnew)) return;
+  if (!(dtnew > 0.0) || !std::isfinite(dtnew))
+    error->all(FLERR, "Fix {}: adaptive time step became {} (check the state for NaN)", style,
+               dtnew);
+  if (dtnew == update->dt) return;
+  change_dt(dtnew, false);
+}
+
+// min over the group's atoms with a material of the step limit above at cfl = 1
+double FixSPHSolid::courant_limit()
+{
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const int *type = atom->type;
@@ -816,20 +930,18 @@ void FixSPHSolid::end_of_step()
   }
   double dtall;
   MPI_Allreduce(&dtmin, &dtall, 1, MPI_DOUBLE, MPI_MIN, world);
-  double dtnew = cfl * dtall;
-  if (dtmax > 0.0) dtnew = MIN(dtnew, dtmax);
-  if (std::isinf(dtnew)) return;
-  if (!(dtnew > 0.0) || !std::isfinite(dtnew))
-    error->all(FLERR, "Fix {}: adaptive time step became {} (check the state for NaN)", style,
-               dtnew);
-  if (dtnew == update->dt) return;
+  return dtall;
+}
 
+// as fix dt/reset; at the set-up, output is set up afterwards with the new step
+void FixSPHSolid::change_dt(double dtnew, bool at_setup)
+{
   update->update_time();
   update->dt = dtnew;
   update->dt_default = 0;
   if (force->pair) force->pair->reset_dt();
   for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
-  output->reset_dt();
+  if (!at_setup) output->reset_dt();
 }
 
 /* ---------------------------------------------------------------------- */

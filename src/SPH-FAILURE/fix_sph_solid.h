@@ -158,6 +158,10 @@ class FixSPHSolid : public Fix, public SPHFailure::SolidState {
   // user settings
   double hmin_ratio, hmax_ratio;    // h clamp relative to the largest initial h
   double cfl, dtmax;                // adaptive time step (cfl = 0: fixed dt)
+  double courant_limit();           // the step limit at Courant factor 1 (all ranks)
+  void change_dt(double dt, bool at_setup);
+  void check_setup_step();          // the first step of a run against the Courant limit
+  void check_volumes(const std::vector<char> &fresh);    // masses against rho and h
   // per type: hmax_ratio (hmin_ratio) times the largest initial h of the type,
   // fixed at the first run and kept in restart files; types without atoms
   // then use the largest value of all types

@@ -47,6 +47,7 @@ using namespace LAMMPS_NS;
 using namespace SPHFailure;
 
 static constexpr double kViscosityEps = 0.01;    // Monaghan (1992): 0.01 h^2 in mu_ij
+static constexpr double kViscosityMax = 100.0;    // largest alpha and beta accepted
 
 // Monaghan-Gingold viscosity Pi_ij (Monaghan 1992, eq. 4.2), zero for receding pairs
 static inline double monaghan_viscosity(double alpha, double beta, double hij, double vdotr,
@@ -139,8 +140,14 @@ void PairSPHSolid::settings(int narg, char **arg)
       kernel_name = val;
     } else if (key == "alpha" || key == "beta") {
       const double v = utils::numeric(FLERR, val, false, lmp);
-      if (v < 0.0)
-        error->all(FLERR, "Pair style sph/solid keyword {}: expected a value >= 0, got {}", key, v);
+      // the time step h / (c (1 + 1.2 alpha) + 1.2 beta h |div v|) falls as
+      // 1/alpha: at alpha = 100 a run takes 55 times the steps of the usual
+      // alpha = 1, beta = 2 (Monaghan 1992), and the viscosity nu ~ alpha c h / 8
+      // diffuses momentum across a body 50 h wide within a few sound
+      // crossings; at 1e300 the time step stalls near 1e-308
+      if (v < 0.0 || v > kViscosityMax)
+        error->all(FLERR, "Pair style sph/solid keyword {}: expected a value >= 0 and <= {}, got {}",
+                   key, kViscosityMax, v);
       (key == "alpha" ? alpha : beta) = v;
     } else if (key == "tensile") {
       if (iarg + 2 >= narg)

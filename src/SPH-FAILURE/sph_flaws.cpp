@@ -206,6 +206,17 @@ FlawTable seed_impl(int64_t n_nodes, double k, double m, double volume, uint64_t
   for (std::size_t b = 0; b < nbands; ++b) band_start[b + 1] += band_start[b];
   const std::size_t nkept = static_cast<std::size_t>(band_start[nbands]);
 
+  // eps_j rises with j: the range is [eps_1, eps_J].  A k V or m far from
+  // any material can put it outside the normal doubles (all strains 0, or
+  // infinite), which would make every node fail at once, or never
+  const double eps_lo = weibull_flaw_strain(1, k, m, volume);
+  const double eps_hi = weibull_flaw_strain(nflaws, k, m, volume);
+  if (!(eps_lo >= std::numeric_limits<double>::min()) || !std::isfinite(eps_hi))
+    throw SPHInputError("flaw seeding: the activation strains of its " + std::to_string(nflaws) +
+                        " flaws, (j / (k V))^(1/m) = " + num(eps_lo) + " to " + num(eps_hi) +
+                        ", are not all finite and > 0 in double precision (k = " + num(k) +
+                        ", m = " + num(m) + ", V = " + num(volume) + ")");
+
   // pass 2: replay the same J draws; buffer (slot within band, strain).  j
   // ascends, so each node's flaws arrive sorted and stay so (stable below)
   std::vector<uint16_t> buf_slot(nkept);
@@ -228,8 +239,8 @@ FlawTable seed_impl(int64_t n_nodes, double k, double m, double volume, uint64_t
   FlawTable table;
   table.nodes_total = n_nodes;
   table.flaws_total = nflaws;
-  table.strain_min = weibull_flaw_strain(1, k, m, volume);
-  table.strain_max = weibull_flaw_strain(nflaws, k, m, volume);
+  table.strain_min = eps_lo;
+  table.strain_max = eps_hi;
 
   // flaws per slot, band by band (local counters), then the row offsets in
   // request order

@@ -42,6 +42,18 @@
 
 namespace SPHFailure {
 
+// The Weibull moduli m the flaw model accepts (material files and fix
+// sph/flaws).  The strains of the J ~ N ln N seeded flaws span a factor
+// J^(1/m): below m = 0.5 that is more than 1e14 for 1e7 flaws, and as m
+// falls further it overflows double precision (every strain 0 or
+// infinite, one degenerate failure strain); above m = 100 even 1e10 flaws
+// lie within 26 % of one strain (J^(1/m) < 1.26), i.e. no distribution,
+// and a k that puts them at a strain eps ~ 1e-3 must be k ~ eps^-m > 1e300.
+// Measured moduli (2.63 for the steels of steinberg1996.sphmat, about 5 to
+// 40 for rocks and ceramics) lie well inside.
+constexpr double kWeibullMinM = 0.5;
+constexpr double kWeibullMaxM = 100.0;
+
 /* ----------------------------------------------------------------------
    random numbers: own implementations of published generators so the
    stream does not depend on the C++ standard library

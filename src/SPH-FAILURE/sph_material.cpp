@@ -4,6 +4,11 @@
 
 #include "sph_material.h"
 
+#include "sph_flaws.h"
+
+#include <cerrno>
+#include <cfloat>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -21,11 +26,25 @@ std::vector<std::string> split_words(const std::string &line)
   return words;
 }
 
-bool parse_number(const std::string &s, double &value)
+enum class Number { kOk, kNotANumber, kUnderflow };
+
+// a value whose magnitude is below the smallest normal double (e.g. 1e-400)
+// would silently become 0 (or lose its precision as a subnormal number)
+Number parse_number(const std::string &s, double &value)
 {
   char *end = nullptr;
+  errno = 0;
   value = std::strtod(s.c_str(), &end);
-  return end != s.c_str() && *end == '\0';
+  if (end == s.c_str() || *end != '\0') return Number::kNotANumber;
+  if (errno == ERANGE && std::fabs(value) < DBL_MIN) return Number::kUnderflow;
+  return Number::kOk;
+}
+
+std::string num(double x)
+{
+  std::ostringstream s;
+  s << x;
+  return s.str();
 }
 
 std::string at(const std::string &file, int line)
@@ -79,6 +98,10 @@ std::unique_ptr<Material> build(Block &b, const std::string &file, const std::st
   if (m->weibull_k < 0.0 || m->weibull_m < 0.0)
     throw SPHInputError(b.params.where("weibull_k") + "material '" + b.name +
                         "': weibull_k and weibull_m must be >= 0");
+  // a modulus outside the range the flaw model represents (sph_flaws.h)
+  if (m->weibull_m > 0.0 && (m->weibull_m < kWeibullMinM || m->weibull_m > kWeibullMaxM))
+    b.params.reject("weibull_m", "must be in [" + num(kWeibullMinM) + ", " + num(kWeibullMaxM) +
+                                     "] (the Weibull modulus), got " + num(m->weibull_m));
   b.params.check_all_used();
   m->params = b.params;
   return m;
@@ -127,6 +150,15 @@ std::vector<Block> read_blocks(const std::string &text, const std::string &file,
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    // a NUL byte would end the value where C reads it (strtod): "1.6\0e11" is 1.6
+    const auto nul = line.find('\0');
+    if (nul != std::string::npos) {
+      const auto before = split_words(line.substr(0, nul));
+      throw SPHInputError(at(file, lineno) + "NUL byte in the line" +
+                          (before.empty() ? "" : " of key '" + before[0] + "'") +
+                          (open ? " in material '" + open->name + "'" : "") +
+                          " (a binary or damaged file?)");
+    }
     const auto w = split_words(line);
     if (w.empty()) continue;
     const std::string &key = w[0];
@@ -179,9 +211,15 @@ std::vector<Block> read_blocks(const std::string &text, const std::string &file,
       continue;
     }
     double value;
-    if (!parse_number(w[1], value))
+    const Number parsed = parse_number(w[1], value);
+    if (parsed == Number::kNotANumber)
       throw SPHInputError(at(file, lineno) + "value '" + w[1] + "' of key '" + key +
                           "' in material '" + open->name + "' is not a number");
+    if (parsed == Number::kUnderflow)
+      throw SPHInputError(at(file, lineno) + "value '" + w[1] + "' of key '" + key +
+                          "' in material '" + open->name +
+                          "' underflows to 0 (or to a subnormal number): its magnitude is below "
+                          "the smallest normal double, " + num(DBL_MIN));
     open->params.add(key, value, lineno);
   }
   if (open)

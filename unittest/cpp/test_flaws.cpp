@@ -406,6 +406,20 @@ TEST(FlawSeeding, BadInput)
                      "node index 2 is requested twice");
 }
 
+TEST(FlawSeeding, StrainsOutsideDoublePrecision)
+{
+  const auto ids = iota_ids(10);
+  const std::string what = "are not all finite and > 0 in double precision";
+  // m -> 0: (j / (k V))^(1/m) overflows for j > k V and underflows below
+  expect_input_error([&] { seed_flaws(ids, kK, 1.0e-300, kV, 1, ids); }, what);
+  expect_input_error([&] { seed_flaws(ids, 1.0e-300, 0.5, kV, 1, ids); }, what);
+  expect_input_error([&] { seed_flaws(ids, 1.0e300, 0.5, 1.0e5, 1, ids); }, what);
+  // the same k V at a modulus that keeps the strains in range seeds
+  const FlawTable t = seed_flaws(ids, 1.0e300, 2.0, 1.0e5, 1, ids);
+  EXPECT_GT(t.strain_min, 0.0);
+  EXPECT_DOUBLE_EQ(t.strain_min, std::pow(1.0 / (1.0e300 * 1.0e5), 0.5));
+}
+
 /* ---------------------------------------------------------------------- */
 
 TEST(FlawSeeding, TimingMillionNodes)

@@ -483,6 +483,43 @@ TEST(SPHMaterialFile, EosParameterErrorsCarryLine)
   EXPECT_TRUE(has_substr(msg2, "copper"));
 }
 
+TEST(SPHMaterialFile, NulByteIsAnError)
+{
+  // strtod would stop at the NUL: "8.9\0e3" would be read as 8.9
+  std::string line = "  rho0    8.9";
+  line += '\0';
+  line += "e3";
+  const std::string msg = parse_error(replaced(7, line));
+  EXPECT_TRUE(has_substr(msg, "line 7: NUL byte in the line of key 'rho0' in material 'copper'"));
+  // also outside a block, and on a line of its own
+  const std::string msg2 = parse_error(replaced(2, std::string(1, '\0')));
+  EXPECT_TRUE(has_substr(msg2, "line 2: NUL byte in the line"));
+}
+
+TEST(SPHMaterialFile, UnderflowIsAnError)
+{
+  // 1e-400 would be 0, 1e-310 a subnormal number with a few digits left
+  for (const char *v : {"1e-400", "1e-310", "-1e-320"}) {
+    const std::string msg = parse_error(replaced(13, std::string("  weibull_k ") + v));
+    EXPECT_TRUE(has_substr(msg, std::string("line 13: value '") + v +
+                                    "' of key 'weibull_k' in material 'copper' underflows to 0"));
+  }
+  // a true zero and the smallest normal double are numbers
+  EXPECT_DOUBLE_EQ(parse(replaced(13, "  weibull_k 0"))[0]->weibull_k, 0.0);
+  EXPECT_EQ(parse(replaced(13, "  weibull_k 2.2250738585072014e-308"))[0]->weibull_k,
+            2.2250738585072014e-308);
+}
+
+TEST(SPHMaterialFile, WeibullModulusOutsideTheModelIsAnError)
+{
+  for (const char *v : {"1e-300", "0.4", "101", "1e300"}) {
+    const std::string msg = parse_error(replaced(14, std::string("  weibull_m ") + v));
+    EXPECT_TRUE(has_substr(msg, "line 14: key 'weibull_m' of material 'copper' must be in [0.5, 100]"));
+  }
+  EXPECT_DOUBLE_EQ(parse(replaced(14, "  weibull_m 0.5"))[0]->weibull_m, 0.5);
+  EXPECT_DOUBLE_EQ(parse(replaced(14, "  weibull_m 100"))[0]->weibull_m, 100.0);
+}
+
 /* ---------------------------------------------------------------------- */
 /* ParamSet                                                               */
 /* ---------------------------------------------------------------------- */
