@@ -181,13 +181,14 @@ def test_consistent_input_gives_no_warning(tmp_path, body):
     assert warnings_of(tmp_path, body) == []
 
 
-def test_adaptive_step_starts_from_the_courant_limit(tmp_path):
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_adaptive_step_starts_from_the_courant_limit(tmp_path, nprocs):
     # timestep 1e-3 is 10^4 times the stable step: with cfl the first step
     # must already be the Courant step of the initial state, not 1e-3
     body = GOOD_PAIR + "fix sph all sph/solid h 1.3e-3 cfl 0.25\ntimestep 1e-3\n" \
         "thermo_style custom step dt time etotal\nthermo_modify format float %.15g\nthermo 1\n" \
         "run 3\n"
-    run = run_lammps(script(body).replace("run 0\n", ""), str(tmp_path))
+    run = run_lammps(script(body).replace("run 0\n", ""), str(tmp_path), nprocs=nprocs)
     th = run.thermo[-1]
     # the lattice is at rest and uniform: the limit is the sound-speed term
     assert th["Dt"][0] == pytest.approx(0.25 * CFL_LIMIT, rel=1e-9)
@@ -215,3 +216,10 @@ def test_unrepresentable_material_file_gives_error(tmp_path, text, pattern):
     path = write(tmp_path, text)
     body = f"pair_style sph/solid\npair_coeff * * {path} a NULL\n" + GOOD_FIX
     expect_error(script(body), str(tmp_path), pattern)
+
+
+@pytest.mark.parametrize("index", [0, 2, 3], ids=["empty_cfl_group", "two_damage", "two_damage_one_atom"])
+def test_collective_checks_on_two_ranks(tmp_path, index):
+    # the atom counts are sums over the ranks: the same message as on one rank
+    body, pattern = REFUSED[index]
+    expect_error(script(body), str(tmp_path), pattern, nprocs=2)
