@@ -223,3 +223,16 @@ def test_collective_checks_on_two_ranks(tmp_path, index):
     # the atom counts are sums over the ranks: the same message as on one rank
     body, pattern = REFUSED[index]
     expect_error(script(body), str(tmp_path), pattern, nprocs=2)
+
+
+def test_sphere_default_masses_warned(tmp_path):
+    # atom_style sphere gives each atom the mass of a sphere of diameter 1 and
+    # density 1 (pi/6), not rho0 dx^2; with per-atom masses the mass command
+    # does not apply
+    text = script(GOOD_PAIR + GOOD_FIX).replace("atom_style atomic", "atom_style sphere") \
+        .replace("mass * 7.85e-3\n", "")
+    run = run_lammps(text, str(tmp_path))
+    volume = math.pi / 6 / 7850.0
+    warnings = [l for l in run.output.splitlines() if l.startswith("WARNING")]
+    assert any(f"type 1: per-atom volume m/rho = {volume:.3g} but" in w and
+               "(h/1.3)^2 = 1e-06" in w for w in warnings), warnings
