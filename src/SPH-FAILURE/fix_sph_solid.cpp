@@ -701,11 +701,11 @@ void FixSPHSolid::setup(int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the first step of a run: with cfl, a run that has not taken a step yet
-   starts from the Courant step of its initial state (not from the
-   timestep command); continued runs and restarts keep the step of the last
-   end_of_step, so that they continue as one run.  A step above the
-   Courant limit (factor 1) is unstable: warn.
+   the first step of a run: with cfl, the first step of a run that has not
+   taken a step yet is at most the Courant step of its initial state (a
+   timestep command above it is cut to it); continued runs and restarts
+   keep the step of the last end_of_step, so that they continue as one
+   run.  A step above the Courant limit (factor 1) is unstable: warn.
 ------------------------------------------------------------------------- */
 
 void FixSPHSolid::check_setup_step()
@@ -736,7 +736,10 @@ void FixSPHSolid::check_setup_step()
     if (!(dtnew > 0.0))
       error->all(FLERR, "Fix {}: adaptive time step became {} (check the state for NaN)", style,
                  dtnew);
-    if (dtnew != update->dt) change_dt(dtnew, true);
+    // a smaller step of the timestep command is kept: a cold start (e.g. a
+    // gas at e ~ 0 that heats in its first step) may need it, and the step
+    // adapts from the end of the first step on
+    if (dtnew < update->dt) change_dt(dtnew, true);
   }
   if (update->dt > limit && comm->me == 0)
     error->warning(FLERR,

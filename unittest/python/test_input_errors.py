@@ -236,3 +236,13 @@ def test_sphere_default_masses_warned(tmp_path):
     warnings = [l for l in run.output.splitlines() if l.startswith("WARNING")]
     assert any(f"type 1: per-atom volume m/rho = {volume:.3g} but" in w and
                "(h/1.3)^2 = 1e-06" in w for w in warnings), warnings
+
+
+def test_smaller_first_step_is_kept(tmp_path):
+    # a timestep below the Courant step is the first step (a cold start may
+    # need it); from the end of the first step on the step adapts
+    body = GOOD_PAIR + "fix sph all sph/solid h 1.3e-3 cfl 0.25\ntimestep 1e-9\n" \
+        "thermo_style custom step dt time\nthermo_modify format float %.15g\nthermo 1\nrun 2\n"
+    th = run_lammps(script(body).replace("run 0\n", ""), str(tmp_path)).thermo[-1]
+    assert th["Dt"][0] == 1e-9 and th["Time"][1] == pytest.approx(1e-9, rel=1e-12)
+    assert th["Dt"][1] == pytest.approx(0.25 * CFL_LIMIT, rel=1e-6)
