@@ -20,7 +20,8 @@ option(SPHFAILURE_BUILD_TESTS "build the GoogleTest unit tests of the physics mo
 # then runs only on CPUs like the build machine's; off by default
 option(SPHFAILURE_NATIVE "compile for the build machine's CPU (-march=native)" OFF)
 set(LAMMPS_HEADER_DIR "" CACHE PATH "directory with the LAMMPS headers (pair.h, fix.h, ...)")
-set(LAMMPS_VERSION_STRING "" CACHE STRING "LAMMPS_VERSION of the target LAMMPS, e.g. '22 Jul 2025'")
+set(LAMMPS_VERSION_STRING "" CACHE STRING
+    "LAMMPS_VERSION of the target LAMMPS, e.g. '22 Jul 2025', when its headers do not say")
 set(SPHFAILURE_MPI_ROOT "" CACHE PATH "prefix of the MPI library LAMMPS uses (include/ and lib/)")
 
 find_package(Python3 COMPONENTS Interpreter)
@@ -63,13 +64,121 @@ if(NOT LAMMPS_HEADER_DIR OR NOT EXISTS "${LAMMPS_HEADER_DIR}/pair.h")
 endif()
 message(STATUS "LAMMPS headers: ${LAMMPS_HEADER_DIR}")
 
-if(NOT LAMMPS_VERSION_STRING)
-  if(EXISTS "${LAMMPS_HEADER_DIR}/version.h")
-    file(STRINGS "${LAMMPS_HEADER_DIR}/version.h" _vline REGEX "define LAMMPS_VERSION ")
-    string(REGEX REPLACE ".*\"(.*)\".*" "\\1" LAMMPS_VERSION_STRING "${_vline}")
-  else()
-    set(LAMMPS_VERSION_STRING "22 Jul 2025")
+# ---- LAMMPS version of those headers ------------------------------------------
+# Oldest supported: 24 Mar 2022, the first release with the style-typed
+# Comm::forward_comm()/reverse_comm() overloads and Neighbor::add_request()
+# with NeighConst flags, which every SPH-FAILURE style uses (older headers have
+# forward_comm_fix() etc. and NeighRequest data members, and fail to compile
+# with ~100 errors).  The Modify::get_fix_by_id()/get_fix_by_style() accessors
+# (27 Oct 2021) and Output::reset_dt() (around the turn of 2021/2022) are older.
+set(SPHFAILURE_MIN_LAMMPS_DATE 20220324)
+set(SPHFAILURE_MIN_LAMMPS_VERSION "24 Mar 2022")
+
+# "22 Jul 2025" (LAMMPS_VERSION), "2025.7.22.4" (package version) or 20250722 -> 20250722;
+# empty when the text is none of these
+function(sphfailure_lammps_date text out)
+  set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+  set(_date "")
+  string(STRIP "${text}" text)
+  if(text MATCHES "^([0-9]?[0-9]) ([A-Z][a-z][a-z]) ([0-9][0-9][0-9][0-9])$")
+    set(_d ${CMAKE_MATCH_1})
+    set(_y ${CMAKE_MATCH_3})
+    list(FIND _months "${CMAKE_MATCH_2}" _m)
+    if(_m GREATER_EQUAL 0)
+      math(EXPR _date "${_y} * 10000 + (${_m} + 1) * 100 + ${_d}")
+    endif()
+  elseif(text MATCHES "^([0-9][0-9][0-9][0-9])\\.([0-9]?[0-9])\\.([0-9]?[0-9])(\\.[0-9]+)*$")
+    math(EXPR _date "${CMAKE_MATCH_1} * 10000 + ${CMAKE_MATCH_2} * 100 + ${CMAKE_MATCH_3}")
+  elseif(text MATCHES "^[0-9][0-9][0-9][0-9][01][0-9][0-3][0-9]$")
+    set(_date ${text})
   endif()
+  set(${out} "${_date}" PARENT_SCOPE)
+endfunction()
+
+# the LAMMPS version of a header directory: version.h of a source tree, or the
+# package files a LAMMPS install (or the wheel) puts beside include/lammps.
+# Sets out_date (20250722, empty when not found), out_version ("22 Jul 2025",
+# the LAMMPS_VERSION the plugin's registration record must carry) and out_from.
+function(sphfailure_lammps_version dir out_date out_version out_from)
+  set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+  set(_text "")
+  set(_from "")
+  if(EXISTS "${dir}/version.h")
+    file(STRINGS "${dir}/version.h" _line REGEX "define[ \t]+LAMMPS_VERSION[ \t]")
+    if(_line MATCHES "\"([^\"]*)\"")
+      set(_text "${CMAKE_MATCH_1}")
+      set(_from "${dir}/version.h")
+    endif()
+  endif()
+  get_filename_component(_prefix "${dir}/../.." ABSOLUTE)
+  if(NOT _text)
+    foreach(_f cmake/LAMMPS lib/cmake/LAMMPS lib64/cmake/LAMMPS share/cmake/LAMMPS)
+      if(NOT _text AND EXISTS "${_prefix}/${_f}/LAMMPSConfigVersion.cmake")
+        file(STRINGS "${_prefix}/${_f}/LAMMPSConfigVersion.cmake" _line
+             REGEX "set\\(PACKAGE_VERSION ")
+        if(_line MATCHES "\"([^\"]*)\"")
+          set(_text "${CMAKE_MATCH_1}")
+          set(_from "${_prefix}/${_f}/LAMMPSConfigVersion.cmake")
+        endif()
+      endif()
+    endforeach()
+  endif()
+  if(NOT _text)
+    foreach(_f pkgconfig lib/pkgconfig lib64/pkgconfig share/pkgconfig)
+      if(NOT _text AND EXISTS "${_prefix}/${_f}/liblammps.pc")
+        file(STRINGS "${_prefix}/${_f}/liblammps.pc" _line REGEX "^Version:")
+        if(_line MATCHES "^Version:[ \t]*([^ \t]+)")
+          set(_text "${CMAKE_MATCH_1}")
+          set(_from "${_prefix}/${_f}/liblammps.pc")
+        endif()
+      endif()
+    endforeach()
+  endif()
+  set(_date "")
+  set(_version "")
+  if(_text)
+    sphfailure_lammps_date("${_text}" _date)
+    if(NOT _date)
+      message(FATAL_ERROR "Cannot read the LAMMPS version '${_text}' in ${_from}")
+    endif()
+    math(EXPR _y "${_date} / 10000")
+    math(EXPR _m "(${_date} / 100) % 100 - 1")
+    math(EXPR _d "${_date} % 100")
+    list(GET _months ${_m} _mon)
+    set(_version "${_d} ${_mon} ${_y}")
+  endif()
+  set(${out_date} "${_date}" PARENT_SCOPE)
+  set(${out_version} "${_version}" PARENT_SCOPE)
+  set(${out_from} "${_from}" PARENT_SCOPE)
+endfunction()
+
+sphfailure_lammps_version("${LAMMPS_HEADER_DIR}" _lmp_date _lmp_version _lmp_version_from)
+if(NOT _lmp_date)
+  if(NOT LAMMPS_VERSION_STRING)
+    message(FATAL_ERROR "Cannot tell the LAMMPS version of the headers in ${LAMMPS_HEADER_DIR}: "
+                        "no version.h there, and no LAMMPSConfigVersion.cmake or liblammps.pc "
+                        "beside them. Give it as -DLAMMPS_VERSION_STRING=\"22 Jul 2025\" "
+                        "(LAMMPS_VERSION in src/version.h of that LAMMPS, or 'lmp -h').")
+  endif()
+  sphfailure_lammps_date("${LAMMPS_VERSION_STRING}" _lmp_date)
+  if(NOT _lmp_date)
+    message(FATAL_ERROR "LAMMPS_VERSION_STRING='${LAMMPS_VERSION_STRING}' is not a LAMMPS "
+                        "version; expected the form '22 Jul 2025'")
+  endif()
+  set(_lmp_version "${LAMMPS_VERSION_STRING}")
+  set(_lmp_version_from "-DLAMMPS_VERSION_STRING")
+elseif(LAMMPS_VERSION_STRING AND NOT LAMMPS_VERSION_STRING STREQUAL _lmp_version)
+  message(WARNING "LAMMPS_VERSION_STRING='${LAMMPS_VERSION_STRING}' ignored: the headers "
+                  "are LAMMPS ${_lmp_version} (${_lmp_version_from})")
+endif()
+message(STATUS "LAMMPS version: ${_lmp_version} (${_lmp_version_from})")
+if(_lmp_date LESS SPHFAILURE_MIN_LAMMPS_DATE)
+  message(FATAL_ERROR "LAMMPS ${_lmp_version} (${_lmp_version_from}) is too old for "
+                      "SPH-FAILURE: it needs LAMMPS ${SPHFAILURE_MIN_LAMMPS_VERSION} or newer "
+                      "(the style API of 2022: Comm::forward_comm(this), "
+                      "Neighbor::add_request()). Build against a newer LAMMPS; the current "
+                      "stable release is the safest choice (README.md, 'LAMMPS built from "
+                      "source').")
 endif()
 
 # ---- MPI: must be the MPI that LAMMPS was built with ---------------------------
@@ -91,7 +200,7 @@ add_library(sphfailureplugin MODULE ${SPH_STYLE_SOURCES})
 set_target_properties(sphfailureplugin PROPERTIES PREFIX "" SUFFIX ".so")
 target_include_directories(sphfailureplugin PRIVATE ${LAMMPS_HEADER_DIR})
 target_compile_definitions(sphfailureplugin PRIVATE LAMMPS_SMALLBIG
-                           LAMMPS_VERSION="${LAMMPS_VERSION_STRING}")
+                           LAMMPS_VERSION="${_lmp_version}")
 target_link_libraries(sphfailureplugin PRIVATE sphmodels)
 # sqrt without the errno branch in the pair loops (nothing here reads errno)
 target_compile_options(sphfailureplugin PRIVATE -fno-math-errno)
