@@ -214,6 +214,11 @@ if(SPHFAILURE_MPI_ROOT)
   target_include_directories(sphfailureplugin PRIVATE ${SPHFAILURE_MPI_ROOT}/include)
   # libmpi is already loaded by liblammps; the plugin resolves MPI symbols from it
 else()
+  # no MPI C++ bindings (LAMMPS uses none either): Open MPI's libmpi_cxx builds
+  # MPI::COMM_WORLD when it is loaded, with an MPI call on its own communicator,
+  # so that in a LAMMPS with another MPI the plugin would abort inside dlopen,
+  # before its MPI check (sphfailureplugin.cpp) could say why
+  set(MPI_CXX_SKIP_MPICXX ON)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_link_libraries(sphfailureplugin PRIVATE MPI::MPI_CXX)
 endif()

@@ -3,6 +3,9 @@
 
    The LAMMPS wheel ships no lammpsplugin.h, so the plain-C registration
    record is declared here with the layout of the PLUGIN package.
+
+   Before registering anything, the plugin checks that it was compiled with
+   the MPI of the LAMMPS that loads it (sph_mpi_check.h).
 ------------------------------------------------------------------------- */
 
 #include "compute_sph_fragment_atom.h"
@@ -12,6 +15,16 @@
 #include "fix_sph_flaws.h"
 #include "fix_sph_solid.h"
 #include "pair_sph_solid.h"
+#include "sph_mpi_check.h"
+
+#include "error.h"
+#include "lammps.h"
+#include "platform.h"
+
+#include <mpi.h>
+
+#include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -49,11 +62,61 @@ template <class T> Compute *compute_creator(LAMMPS *lmp, int narg, char **arg)
 }
 
 constexpr const char *kAuthor = "SPH-FAILURE developers";
+
+#define SPH_STR2(x) #x
+#define SPH_STR(x) SPH_STR2(x)
+
+// the MPI of the mpi.h this file is compiled with, in the order of LAMMPS's
+// platform::mpi_vendor() (which gives the host's)
+std::string plugin_mpi_build()
+{
+#if defined(MPI_STUBS)
+  return "MPI STUBS";
+#elif defined(OPEN_MPI)
+  return "Open MPI " SPH_STR(OMPI_MAJOR_VERSION) "." SPH_STR(OMPI_MINOR_VERSION) "." SPH_STR(
+      OMPI_RELEASE_VERSION);
+#elif defined(MPICH_NAME) && defined(MPICH_VERSION)
+  return std::string("MPICH ") + MPICH_VERSION;
+#elif defined(MPICH_NAME)
+  return "MPICH";
+#elif defined(I_MPI_VERSION)
+  return std::string("Intel MPI ") + I_MPI_VERSION;
+#else
+  return "unknown MPI";
+#endif
+}
+
+// MPI_Get_library_version() of the library the plugin's MPI calls bind to.
+// It takes no MPI handle, so it is safe even when that library is not the one
+// the plugin was compiled for; the buffer is larger than any implementation's
+// MPI_MAX_LIBRARY_VERSION_STRING (256 in Open MPI, 8192 in MPICH), since the
+// constant compiled in here may be the smaller one of another MPI.
+std::string plugin_mpi_runtime()
+{
+  std::vector<char> buf(1 << 16, '\0');
+  int len = 0;
+  if (MPI_Get_library_version(buf.data(), &len) != MPI_SUCCESS) return "";
+  buf.back() = '\0';
+  return buf.data();
+}
 }    // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   auto register_plugin = (lammpsplugin_regfunc) regfunc;
+
+  // Nothing here may touch a communicator before this check: with another
+  // MPI the plugin's MPI_Comm is a different type (int in MPICH, a pointer in
+  // Open MPI).  Error::all() is compiled into LAMMPS and uses LAMMPS's own
+  // MPI, and LAMMPS::error lies before LAMMPS::world, whose size depends on
+  // MPI_Comm.
+  auto *host = (LAMMPS *) lmp;
+  int major = 0, minor = 0;
+  const std::string mismatch =
+      SPHFailure::mpi_mismatch(plugin_mpi_build(), plugin_mpi_runtime(), platform::mpi_vendor(),
+                               platform::mpi_info(major, minor));
+  if (!mismatch.empty()) host->error->all(FLERR, mismatch);
+
   lammpsplugin_t plugin;
   plugin.version = LAMMPS_VERSION;
   plugin.author = kAuthor;
