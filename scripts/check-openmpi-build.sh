@@ -34,6 +34,9 @@ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER="$MPICXX" \
 cmake --build "$BUILD" --target sphfailureplugin
 # it must be an Open MPI build: linked to Open MPI's libmpi (libmpi.so.40; MPICH's
 # is libmpi.so.12)
-ldd "$BUILD/sphfailureplugin.so" | grep -q 'libmpi\.so\.40' ||
+# (ldd's output in a variable: with pipefail, grep -q closing the pipe early
+# would fail the pipeline)
+libs="$(ldd "$BUILD/sphfailureplugin.so")"
+grep -q 'libmpi\.so\.40' <<<"$libs" ||
   { echo "openmpi build: $BUILD/sphfailureplugin.so is not linked to Open MPI" >&2; exit 1; }
 echo "openmpi build: OK, $BUILD/sphfailureplugin.so"
