@@ -65,3 +65,57 @@ def expect_error(script, workdir, pattern, nprocs=1):
         f"ERROR text {errors} does not match {pattern!r}")
     assert "Segmentation" not in run.output and "signal" not in run.output.lower()
     return errors[0]
+
+
+# A damaging, fragmenting steel strip (2-D, 24 spacings long, stretched at
+# 150 m/s and shaken across): every part of the SPH state becomes non-trivial
+# within a few hundred steps.  Shared by the tests of restart files, data
+# files and split runs.  STRIP_BOX + STRIP_ATOMS + strip_styles() is a run;
+# the box alone is what read_data needs before the fixes.
+STRIP_BOX = """
+units si
+dimension 2
+boundary s s p
+atom_style atomic
+atom_modify map array
+variable L equal 0.05
+variable dx equal ${L}/24
+region box block $(-0.5*v_L) $(0.5*v_L) 0 $(v_L/3) -0.5 0.5 units box
+create_box 2 box
+"""
+
+STRIP_ATOMS = """
+lattice sq ${dx} origin 0.5 0.5 0.0
+create_atoms 1 box
+mass * $(7900*v_dx*v_dx)
+reset_atoms id sort yes
+variable vx0 atom 150.0*x/(0.5*${L})
+variable vy0 atom 20.0*sin(PI*y/(${L}/3))
+velocity all set v_vx0 v_vy0 0 units box
+"""
+
+STRIP_MATFILE = os.path.join(POTENTIALS, "steinberg1996.sphmat")
+
+_STRIP_STYLES = """
+compute frag all sph/fragment/atom damaged_types 2
+pair_style sph/solid kernel cubic tensile 0.3 4 separate frag 20
+pair_coeff * * {matfile} steel_304 steel_304
+fix sph all sph/solid {h} cfl 0.25
+fix 2d all enforce2d
+fix flaws all sph/flaws seed 77
+fix dmg all sph/damage flaws flaws convert 1 2 strain pseudoplastic
+neighbor $(0.5*v_dx) bin
+compute st all sph/property/atom rho e h sxx syy szz sxy epsp epsp_rate damage p
+"""
+
+
+def strip_styles(h="h $(1.3*v_dx)", matfile=STRIP_MATFILE):
+    """The strip's styles; h = "" after read_restart (the state has h)."""
+    return _STRIP_STYLES.format(h=h, matfile=matfile)
+
+
+# every per-atom quantity of the state, and a dump of it at full precision
+STATE_COLUMNS = ("type x y vx vy c_st[1] c_st[2] c_st[3] c_st[4] c_st[5] c_st[6] c_st[7] "
+                 "c_st[8] c_st[9] c_st[10] c_st[11] f_flaws[1] f_flaws[2] f_dmg[1] f_dmg[2] "
+                 "f_dmg[3]")
+STATE_DUMP = "write_dump all custom {name} id " + STATE_COLUMNS + " modify format float %.17g\n"

@@ -25,53 +25,20 @@ import numpy as np
 import pytest
 
 from sphfailure.dumps import read_frame
-from sphtest import POTENTIALS, ROOT, run_lammps
+from sphtest import (ROOT, STATE_COLUMNS, STATE_DUMP, STRIP_ATOMS, STRIP_BOX, STRIP_MATFILE,
+                     run_lammps, strip_styles)
 
-BOX = """
-units si
-dimension 2
-boundary s s p
-atom_style atomic
-atom_modify map array
-variable L equal 0.05
-variable dx equal ${L}/24
-region box block $(-0.5*v_L) $(0.5*v_L) 0 $(v_L/3) -0.5 0.5 units box
-create_box 2 box
-"""
-
-ATOMS = """
-lattice sq ${dx} origin 0.5 0.5 0.0
-create_atoms 1 box
-mass * $(7900*v_dx*v_dx)
-reset_atoms id sort yes
-variable vx0 atom 150.0*x/(0.5*${L})
-variable vy0 atom 20.0*sin(PI*y/(${L}/3))
-velocity all set v_vx0 v_vy0 0 units box
-"""
-
-STYLES = """
-compute frag all sph/fragment/atom damaged_types 2
-pair_style sph/solid kernel cubic tensile 0.3 4 separate frag 20
-pair_coeff * * {matfile} steel_304 steel_304
-fix sph all sph/solid {h} cfl 0.25
-fix 2d all enforce2d
-fix flaws all sph/flaws seed 77
-fix dmg all sph/damage flaws flaws convert 1 2 strain pseudoplastic
-neighbor $(0.5*v_dx) bin
-compute st all sph/property/atom rho e h sxx syy szz sxy epsp epsp_rate damage p
+BOX, ATOMS, MATFILE = STRIP_BOX, STRIP_ATOMS, STRIP_MATFILE
+COLUMNS, DUMP = STATE_COLUMNS, STATE_DUMP
+THERMO = """
 thermo_style custom step dt time ke
 thermo_modify format float %.17g
 thermo 50
 """
 
-COLUMNS = ("type x y vx vy c_st[1] c_st[2] c_st[3] c_st[4] c_st[5] c_st[6] c_st[7] c_st[8] "
-           "c_st[9] c_st[10] c_st[11] f_flaws[1] f_flaws[2] f_dmg[1] f_dmg[2] f_dmg[3]")
-DUMP = "write_dump all custom {name} id " + COLUMNS + " modify format float %.17g\n"
-MATFILE = os.path.join(POTENTIALS, "steinberg1996.sphmat")
-
 
 def styles(h="h $(1.3*v_dx)", matfile=MATFILE):
-    return STYLES.format(h=h, matfile=matfile)
+    return strip_styles(h=h, matfile=matfile) + THERMO
 
 
 def state(path):
