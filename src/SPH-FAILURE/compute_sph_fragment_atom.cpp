@@ -77,7 +77,7 @@ namespace {
 
 constexpr double kDefaultThreshold = SPHFailure::kFragmentDefaultThreshold;
 constexpr const char *kKeywords =
-    "threshold, link, damaged_types, singletons, numbering, h, eta_max or stats";
+    "threshold, link, damaged_types, singletons, numbering, h, eta_max, history or stats";
 // kernel support / h where the pair style gives none: that of the default
 // kernel of pair sph/solid, so that constant-h links match its cutoff
 constexpr double kDefaultEtaMax = SPHFailure::CubicSplineShape::eta_max;
@@ -119,16 +119,18 @@ inline int uf_link(int *parent, int ra, int rb)
 
 ComputeSPHFragmentAtom::ComputeSPHFragmentAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), threshold(kDefaultThreshold), link(1.0), hconst(0.0), eta_user(0.0),
-    singletons(false), compressed(false), stats(false), want_index(false), fix(nullptr),
+    singletons(false), compressed(false), stats(false), want_index(false), history(true),
+    fix(nullptr),
     list(nullptr), eta_max(kDefaultEtaMax), list_cutoff(0.0), eta_noted(false), nmax(0),
-    fragment(nullptr), hlink(nullptr), ghostlab(nullptr), comp(nullptr), findex(nullptr), nfrag(0),
+    fragment(nullptr), hlink(nullptr), prior(nullptr), ghostlab(nullptr), comp(nullptr),
+    findex(nullptr), nfrag(0),
     ncalls(0), rounds(0), nlocalcomp(0), comm_mode(COMM_HLINK), changed(0)
 {
   type_failed.assign(atom->ntypes + 1, 0);
 
   auto is_keyword = [](const std::string &s) {
     return s == "threshold" || s == "link" || s == "damaged_types" || s == "singletons" ||
-        s == "numbering" || s == "h" || s == "eta_max" || s == "stats";
+        s == "numbering" || s == "h" || s == "eta_max" || s == "history" || s == "stats";
   };
   int iarg = 3;
   while (iarg < narg) {
@@ -201,6 +203,8 @@ ComputeSPHFragmentAtom::ComputeSPHFragmentAtom(LAMMPS *lmp, int narg, char **arg
         singletons = utils::logical(FLERR, val, false, lmp) == 1;
       } else if (key == "stats") {
         stats = utils::logical(FLERR, val, false, lmp) == 1;
+      } else if (key == "history") {
+        history = utils::logical(FLERR, val, false, lmp) == 1;
       } else if (key == "numbering") {
         if (val == "minid")
           compressed = false;
@@ -218,7 +222,7 @@ ComputeSPHFragmentAtom::ComputeSPHFragmentAtom(LAMMPS *lmp, int narg, char **arg
 
   peratom_flag = 1;
   size_peratom_cols = 0;
-  comm_forward = 1;
+  comm_forward = 2;
   comm_reverse = 1;
 }
 
@@ -226,6 +230,7 @@ ComputeSPHFragmentAtom::~ComputeSPHFragmentAtom()
 {
   memory->destroy(fragment);
   memory->destroy(hlink);
+  memory->destroy(prior);
   memory->destroy(ghostlab);
   memory->destroy(comp);
   memory->destroy(findex);
@@ -341,11 +346,14 @@ void ComputeSPHFragmentAtom::set_active_h()
   const int *type = atom->type;
   const double *h = nullptr;
   const double *damage = nullptr;
+  const double *separated = nullptr;
   if (fix) {
     // pointers fetched per call: the fix reallocates its arrays as atoms grow
     int dim;
     damage = static_cast<const double *>(fix->extract("damage", dim));
     if (hconst <= 0.0) h = static_cast<const double *>(fix->extract("h", dim));
+    // the fragment IDs that pair sph/solid keeps apart (nullptr without separate)
+    if (history) separated = static_cast<const double *>(fix->extract("fragment", dim));
   }
   std::vector<double> hmax(ntypes + 1, 0.0);
   for (int i = 0; i < nlocal; i++) {
@@ -354,6 +362,7 @@ void ComputeSPHFragmentAtom::set_active_h()
     const double hi = h ? h[i] : hconst;
     hlink[i] = (active && hi > 0.0) ? hi : -1.0;
     if (hlink[i] > hmax[type[i]]) hmax[type[i]] = hlink[i];    // (rarely taken)
+    prior[i] = separated ? separated[i] : 0.0;
   }
 
   // a link may only span distances that the neighbour list covers (guards
@@ -377,7 +386,7 @@ void ComputeSPHFragmentAtom::set_active_h()
   }
 
   comm_mode = COMM_HLINK;
-  comm->forward_comm(this, 1);
+  comm->forward_comm(this, 2);
 }
 
 /* ----------------------------------------------------------------------
@@ -409,6 +418,7 @@ void ComputeSPHFragmentAtom::local_components()
     const int i = ilist[ii];
     const double hi = hlink[i];
     if (!(hi > 0.0)) continue;
+    const double prior_i = prior[i];
     const double *xi = xx + 3 * i;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -417,7 +427,8 @@ void ComputeSPHFragmentAtom::local_components()
       const int j = jlist[jj] & NEIGHMASK;
       if (j == ri || parent[j] == ri) continue;
       const double hj = hlink[j];
-      if (!(hj > 0.0)) continue;
+      // fragments only split: no link between nodes of two different fragments
+      if (!(hj > 0.0) || prior[j] != prior_i) continue;
       const double *xj = xx + 3 * j;
       const double dx = xi[0] - xj[0];
       const double dy = xi[1] - xj[1];
@@ -549,11 +560,13 @@ void ComputeSPHFragmentAtom::compute_peratom()
     nmax = atom->nmax;
     memory->destroy(fragment);
     memory->destroy(hlink);
+    memory->destroy(prior);
     memory->destroy(ghostlab);
     memory->destroy(comp);
     memory->destroy(findex);
     memory->create(fragment, nmax, "sph/fragment/atom:fragment");
     memory->create(hlink, nmax, "sph/fragment/atom:hlink");
+    memory->create(prior, nmax, "sph/fragment/atom:prior");
     memory->create(ghostlab, nmax, "sph/fragment/atom:ghostlab");
     memory->create(comp, nmax, "sph/fragment/atom:comp");
     memory->create(findex, nmax, "sph/fragment/atom:findex");
@@ -598,8 +611,11 @@ void ComputeSPHFragmentAtom::compute_peratom()
 int ComputeSPHFragmentAtom::pack_forward_comm(int n, int *sendlist, double *buf, int, int *)
 {
   if (comm_mode == COMM_HLINK) {
-    for (int k = 0; k < n; k++) buf[k] = hlink[sendlist[k]];
-    return n;
+    for (int k = 0; k < n; k++) {
+      buf[2 * k] = hlink[sendlist[k]];
+      buf[2 * k + 1] = prior[sendlist[k]];
+    }
+    return 2 * n;
   }
   const int nlocal = atom->nlocal;
   for (int k = 0; k < n; k++) {
@@ -616,7 +632,10 @@ int ComputeSPHFragmentAtom::pack_forward_comm(int n, int *sendlist, double *buf,
 void ComputeSPHFragmentAtom::unpack_forward_comm(int n, int first, double *buf)
 {
   if (comm_mode == COMM_HLINK) {
-    for (int k = 0; k < n; k++) hlink[first + k] = buf[k];
+    for (int k = 0; k < n; k++) {
+      hlink[first + k] = buf[2 * k];
+      prior[first + k] = buf[2 * k + 1];
+    }
   } else {
     for (int k = 0; k < n; k++) ghostlab[first + k] = static_cast<tagint>(buf[k]);
   }
@@ -648,7 +667,7 @@ void ComputeSPHFragmentAtom::unpack_reverse_comm(int n, int *sendlist, double *b
 
 double ComputeSPHFragmentAtom::memory_usage()
 {
-  double bytes = static_cast<double>(nmax) * (2 * sizeof(double) + sizeof(tagint) + 2 * sizeof(int));
+  double bytes = static_cast<double>(nmax) * (3 * sizeof(double) + sizeof(tagint) + 2 * sizeof(int));
   bytes += static_cast<double>(ufparent.capacity()) * sizeof(int);
   bytes += static_cast<double>(htype.capacity()) * sizeof(double);
   bytes += static_cast<double>(label.capacity() + frag_ids.capacity()) * sizeof(tagint);

@@ -58,6 +58,7 @@ class ComputeSPHFragmentAtom : public Compute {
   bool compressed;                  // output 1..Nfrag instead of the smallest atom ID
   bool stats;                       // log fragment count and merge rounds
   bool want_index;                  // build findex/frag_ids (compressed or sph/fragments)
+  bool history;                     // no links across the fragments pair sph/solid separates
 
   class Fix *fix;            // fix sph/solid, or nullptr in constant-h mode
   class NeighList *list;     // occasional half list
@@ -69,6 +70,7 @@ class ComputeSPHFragmentAtom : public Compute {
   int nmax;
   double *fragment;    // output vector_atom
   double *hlink;       // h of an active node, -1 otherwise (forwarded to ghosts)
+  double *prior;       // fragment ID the pair separates by (0: none), forwarded
   tagint *ghostlab;    // component label received by a ghost in a merge round
   int *comp;           // local component of an active node (local or ghost), else -1
   int *findex;         // dense fragment index of local atoms

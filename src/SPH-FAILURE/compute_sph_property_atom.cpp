@@ -28,7 +28,7 @@ enum Quantity {
   RHO, ENERGY, PRESSURE, SOUNDSPEED, HSML, MASS, VOLUME,
   SXX, SYY, SZZ, SXY, SXZ, SYZ, SEQ,
   SIGXX, SIGYY, SIGZZ, SIGXY, SIGXZ, SIGYZ,
-  EPSP, EPSP_RATE, DAMAGE, TEMPERATURE, SHEAR, YIELD, CLONG
+  EPSP, EPSP_RATE, DAMAGE, TEMPERATURE, SHEAR, YIELD, CLONG, FRAGMENT
 };
 const std::vector<std::pair<std::string, int>> &quantity_names()
 {
@@ -39,7 +39,7 @@ const std::vector<std::pair<std::string, int>> &quantity_names()
       {"syz", SYZ},     {"seq", SEQ},        {"sigxx", SIGXX},      {"sigyy", SIGYY},
       {"sigzz", SIGZZ}, {"sigxy", SIGXY},    {"sigxz", SIGXZ},      {"sigyz", SIGYZ},
       {"epsp", EPSP},   {"epsp_rate", EPSP_RATE}, {"damage", DAMAGE}, {"T", TEMPERATURE},
-      {"G", SHEAR},     {"Y", YIELD},        {"cl", CLONG}};
+      {"G", SHEAR},     {"Y", YIELD},        {"cl", CLONG},         {"fragment", FRAGMENT}};
   return names;
 }
 std::string expected_names()
@@ -97,7 +97,8 @@ double ComputeSPHPropertyAtom::value(int quantity, int i) const
   // the material response of the current state, as the integrator evaluates it
   NodeResponse r;
   if (mat && quantity != RHO && quantity != ENERGY && quantity != HSML && quantity != MASS &&
-      quantity != VOLUME && quantity != DAMAGE && quantity != EPSP && quantity != EPSP_RATE)
+      quantity != VOLUME && quantity != DAMAGE && quantity != EPSP && quantity != EPSP_RATE &&
+      quantity != FRAGMENT)
     r = material_response(*mat, {rho, state->energy[i], D, state->eps_p[i], state->eps_p_rate[i]},
                           true);
   switch (quantity) {
@@ -140,6 +141,8 @@ double ComputeSPHPropertyAtom::value(int quantity, int i) const
       return state->eps_p_rate[i];
     case DAMAGE:
       return D;
+    case FRAGMENT:
+      return state->fragment[i];
     case TEMPERATURE:
       return mat ? mat->temperature(state->energy[i]) : 0.0;
     case SHEAR:

@@ -180,7 +180,9 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
   add_field("sph:soundspeed", &soundspeed, GHOST);
   add_field("sph:shear", &shear, 0);
   add_field("sph:sigma", &sigma, 6, GHOST, SOLID);
-  add_field("sph:fragment", &fragment, EXCHANGE | GHOST, SEPARATE);
+  // fragment IDs are state: fragments only split, so the IDs remember which
+  // sets of atoms have separated (restart and data files keep them)
+  add_field("sph:fragment", &fragment, EXCHANGE | RESTART | GHOST, SEPARATE);
   // rates: the pair's sums (reverse-communicated) and what is made of them
   add_field("sph:drho", &drho, RATE);
   add_field("sph:denergy", &denergy, RATE);
@@ -1095,10 +1097,10 @@ std::vector<std::pair<std::string, const FixSPHSolid::Field *>> FixSPHSolid::fil
   return out;
 }
 
-// version 2: the first layout with a signature
+// version 2: the first layout with a signature; 3: with the fragment IDs
 std::string FixSPHSolid::restart_signature() const
 {
-  std::string sig = "sph/solid 2";
+  std::string sig = "sph/solid 3";
   for (const auto &nf : file_fields()) sig += fmt::format(" {}:{}", nf.first, nf.second->ncomp);
   return sig;
 }
@@ -1489,6 +1491,8 @@ void *FixSPHSolid::extract(const char *name, int &dim)
   if (strcmp(name, "soundspeed") == 0) return soundspeed;
   if (strcmp(name, "damage") == 0) return damage;
   if (strcmp(name, "eps_p") == 0) return eps_p;
+  // the fragment IDs the pair keeps apart, only while it does (keyword separate)
+  if (strcmp(name, "fragment") == 0) return (active & SEPARATE) ? fragment : nullptr;
   dim = 2;
   if (strcmp(name, "stress") == 0) return stress;
   dim = 0;
