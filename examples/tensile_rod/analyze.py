@@ -74,25 +74,26 @@ def analyse_run(prefix, v0, figdir):
     sizes = fragment_linear_size(table.mass / RHO0, dimension=2, width=ROD_WIDTH)
     # the earlier measure, for comparison: every piece taken as spanning the rod
     full_width = table.mass[major] / (RHO0 * ROD_WIDTH)
-    scatter_frame(frame, color="rho", output=os.path.join(figdir, f"{name}_density.png"),
-                  title=frame_title(frame, f"{name}: mass density"))
-    scatter_frame(frame, color="damage", vmin=0.0, vmax=1.0,
-                  output=os.path.join(figdir, f"{name}_damage.png"),
-                  title=frame_title(frame, f"{name}: damage D"))
-    scatter_frame(frame, color="fragment", output=os.path.join(figdir, f"{name}_fragments.png"),
-                  categorical=True,
-                  title=frame_title(frame, f"{name}: fragments (failed nodes grey)"))
-    if os.path.exists(prefix + ".dump"):
-        snaps = LammpsDump(prefix + ".dump")
-        _check_time(snaps)
-        for k in range(len(snaps)):
-            snap = snaps[k]
-            scatter_frame(snap, color="strain", vmin=0.0,
-                          output=os.path.join(figdir, f"{name}_strain_{k}.png"),
-                          title=frame_title(snap, f"{name}: strain (eq. 2)"))
-            scatter_frame(snap, color="damage", vmin=0.0, vmax=1.0,
-                          output=os.path.join(figdir, f"{name}_damage_{k}.png"),
-                          title=frame_title(snap, f"{name}: damage D"))
+    if figdir is not None:    # (None: the numbers only)
+        scatter_frame(frame, color="rho", output=os.path.join(figdir, f"{name}_density.png"),
+                      title=frame_title(frame, f"{name}: mass density"))
+        scatter_frame(frame, color="damage", vmin=0.0, vmax=1.0,
+                      output=os.path.join(figdir, f"{name}_damage.png"),
+                      title=frame_title(frame, f"{name}: damage D"))
+        scatter_frame(frame, color="fragment", output=os.path.join(figdir, f"{name}_fragments.png"),
+                      categorical=True,
+                      title=frame_title(frame, f"{name}: fragments (failed nodes grey)"))
+        if os.path.exists(prefix + ".dump"):
+            snaps = LammpsDump(prefix + ".dump")
+            _check_time(snaps)
+            for k in range(len(snaps)):
+                snap = snaps[k]
+                scatter_frame(snap, color="strain", vmin=0.0,
+                              output=os.path.join(figdir, f"{name}_strain_{k}.png"),
+                              title=frame_title(snap, f"{name}: strain (eq. 2)"))
+                scatter_frame(snap, color="damage", vmin=0.0, vmax=1.0,
+                              output=os.path.join(figdir, f"{name}_damage_{k}.png"),
+                              title=frame_title(snap, f"{name}: damage D"))
     result = {
         "run": name,
         "v0": v0,

@@ -44,6 +44,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "sph_fragment_defs.h"
+#include "sph_neigh_request.h"
 #include "sph_kernel.h"
 #include "sphfailure_links.h"
 #include "update.h"
@@ -52,24 +53,6 @@
 #include <cmath>
 #include <limits>
 #include <string>
-
-// neighbor.h names NeighRequest, the return type of add_request(), without
-// declaring it; its header, neigh_request.h, is part of a LAMMPS source tree
-// but not of the headers installed with the LAMMPS wheel.  This compute
-// calls one of its functions, NeighRequest::set_cutoff(double), which is
-// public, not virtual and exported by the LAMMPS library: where the header
-// is missing, a declaration of that function alone lets the call link (no
-// object of the class is made here and no member is accessed).
-#if __has_include("neigh_request.h")
-#include "neigh_request.h"
-#else
-namespace LAMMPS_NS {
-class NeighRequest {
- public:
-  void set_cutoff(double);
-};
-}    // namespace LAMMPS_NS
-#endif
 
 using namespace LAMMPS_NS;
 
@@ -120,7 +103,7 @@ inline int uf_link(int *parent, int ra, int rb)
 ComputeSPHFragmentAtom::ComputeSPHFragmentAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), threshold(kDefaultThreshold), link(1.0), hconst(0.0), eta_user(0.0),
     singletons(false), compressed(false), stats(false), want_index(false), history(true),
-    fix(nullptr),
+    history_given(false), fix(nullptr),
     list(nullptr), eta_max(kDefaultEtaMax), list_cutoff(0.0), eta_noted(false), nmax(0),
     fragment(nullptr), hlink(nullptr), prior(nullptr), ghostlab(nullptr), comp(nullptr),
     findex(nullptr), nfrag(0),
@@ -205,6 +188,7 @@ ComputeSPHFragmentAtom::ComputeSPHFragmentAtom(LAMMPS *lmp, int narg, char **arg
         stats = utils::logical(FLERR, val, false, lmp) == 1;
       } else if (key == "history") {
         history = utils::logical(FLERR, val, false, lmp) == 1;
+        history_given = history;
       } else if (key == "numbering") {
         if (val == "minid")
           compressed = false;
@@ -246,6 +230,11 @@ void ComputeSPHFragmentAtom::init()
   if (!fix && hconst <= 0.0)
     error->all(FLERR,
                "Compute {} requires fix sph/solid (for h and damage) or the keyword 'h VALUE'",
+               style);
+  if (!fix && history_given)
+    error->all(FLERR,
+               "Compute {} keyword history yes needs fix sph/solid, which holds the fragment IDs "
+               "that pair sph/solid keeps apart (use history no with the keyword h alone)",
                style);
   const SPHFailure::SolidState *sph = nullptr;
   if (fix) {

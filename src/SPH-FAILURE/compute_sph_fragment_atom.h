@@ -59,6 +59,7 @@ class ComputeSPHFragmentAtom : public Compute {
   bool stats;                       // log fragment count and merge rounds
   bool want_index;                  // build findex/frag_ids (compressed or sph/fragments)
   bool history;                     // no links across the fragments pair sph/solid separates
+  bool history_given;               // history yes given explicitly
 
   class Fix *fix;            // fix sph/solid, or nullptr in constant-h mode
   class NeighList *list;     // occasional half list

@@ -124,6 +124,17 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
                    style, val);
     } else if (key == "effective") {
       params.effective_strain = utils::logical(FLERR, val, false, lmp) == 1;
+    } else if (key == "growth") {
+      if (val == "fraction")
+        params.growth = SPHFailure::DamageGrowth::FRACTION;
+      else if (val == "count")
+        params.growth = SPHFailure::DamageGrowth::COUNT;
+      else if (val == "unweighted")
+        params.growth = SPHFailure::DamageGrowth::UNWEIGHTED;
+      else
+        error->all(FLERR,
+                   "Fix {} keyword growth: expected fraction, count or unweighted, got '{}'",
+                   style, val);
     } else if (key == "activation") {
       if (val == "history")
         params.activation_history = true;
@@ -135,7 +146,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Unknown fix {} keyword '{}' (expected flaws, convert, crack_speed, threshold, "
-                 "strain, effective or activation)",
+                 "strain, effective, growth or activation)",
                  style, key);
     }
     iarg += 2;

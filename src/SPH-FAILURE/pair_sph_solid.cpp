@@ -20,6 +20,8 @@
 
 #include "pair_sph_solid.h"
 
+#include "sph_fragment_defs.h"
+#include "sph_neigh_request.h"
 #include "sph_rk.h"
 #include "sph_solid_math.h"
 #include "sph_solid_state.h"
@@ -83,6 +85,9 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
   corrected = false;
   separate_every = 0;
   separate_compute = nullptr;
+  cracks = CRACKS_NONE;
+  list_full = nullptr;
+  crack_active = false;
   solid_path = false;
   // the default from the study of doc/pair_sph_solid.rst ("Choosing a formulation")
   formulation = CRK;
@@ -176,6 +181,18 @@ void PairSPHSolid::settings(int narg, char **arg)
                    separate_every);
       iarg += 3;
       continue;
+    } else if (key == "cracks") {
+      if (val == "none")
+        cracks = CRACKS_NONE;
+      else if (val == "pair")
+        cracks = CRACKS_PAIR;
+      else if (val == "visibility")
+        cracks = CRACKS_VISIBILITY;
+      else
+        error->all(FLERR,
+                   "Pair style sph/solid keyword cracks: expected none, pair or visibility, got "
+                   "'{}'",
+                   val);
     } else if (key == "gradient") {
       if (val == "plain")
         corrected = false;
@@ -220,7 +237,7 @@ void PairSPHSolid::settings(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "Unknown pair style sph/solid keyword '{}' (expected kernel, alpha, beta, density, "
-                 "tensile, gradient, separate, formulation, crk_momentum or limiter)",
+                 "tensile, gradient, separate, cracks, formulation, crk_momentum or limiter)",
                  key);
     }
     iarg += 2;
@@ -352,7 +369,7 @@ void PairSPHSolid::init_style()
     error->all(FLERR, "Pair style sph/solid: formulation crk needs dimension 2 or 3");
   // the CRKSPH loop is the full-stress loop for fluids and solids alike
   solid_path = formulation == CRK || table.any_strength() || tensile_eps > 0.0 || corrected ||
-      separate_every > 0;
+      separate_every > 0 || cracks != CRACKS_NONE;
   rk_msize = domain->dimension == 3 ? RKMoments<3>::kSize : RKMoments<2>::kSize;
   rk_csize = domain->dimension == 3 ? RKCorrection<3>::kSize : RKCorrection<2>::kSize;
 
@@ -369,6 +386,93 @@ void PairSPHSolid::init_style()
   state->configure(physics);
   state->prepare();
   neighbor->add_request(this);
+  // the failed neighbours of a node must all be known on its rank, which a
+  // half list does not give (with newton on, a pair with a ghost is listed on
+  // one of the two ranks only)
+  list_full = nullptr;
+  if (cracks == CRACKS_VISIBILITY) neighbor->add_request(this, NeighConst::REQ_FULL)->set_id(1);
+}
+
+void PairSPHSolid::init_list(int id, NeighList *ptr)
+{
+  if (id == 1)
+    list_full = ptr;
+  else
+    list = ptr;
+}
+
+/* ----------------------------------------------------------------------
+   cracks: the failed nodes among local and ghost atoms (damage is
+   forward-communicated with the state), and for the visibility criterion
+   the failed neighbours of every local atom
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::find_cracks()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double *damage = state->damage;
+  const int *type = atom->type;
+  const int *t2m = table.type_map();
+  failed.resize(nall);
+  int any = 0;
+  for (int i = 0; i < nall; i++) {
+    failed[i] = (t2m[type[i]] >= 0 && damage[i] >= SPHFailure::kFragmentDefaultThreshold) ? 1 : 0;
+    any |= failed[i];
+  }
+  crack_active = any != 0;
+  if (!crack_active || cracks != CRACKS_VISIBILITY) return;
+  crack_begin.assign(nlocal, 0);
+  crack_end.assign(nlocal, 0);
+  crack_nodes.clear();
+  const int inum = list_full->inum;
+  const int *ilist = list_full->ilist;
+  const int *numneigh = list_full->numneigh;
+  int **firstneigh = list_full->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    crack_begin[i] = static_cast<int>(crack_nodes.size());
+    if (!failed[i]) {
+      const int *jlist = firstneigh[i];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (failed[j]) crack_nodes.push_back(j);
+      }
+    }
+    crack_end[i] = static_cast<int>(crack_nodes.size());
+  }
+}
+
+// Whether the pair (i, j), i a local atom, meets only in contact: one of them
+// has failed, or (visibility) a failed node f lies between them, its
+// projection on the segment inside it and its distance from the segment
+// below half its spacing (m/rho)^(1/d): a line of failed nodes one spacing
+// apart then cuts every pair that crosses it.  This is the visibility
+// criterion of meshfree fracture (Belytschko et al. 1996) with the failed
+// nodes as the crack.
+bool PairSPHSolid::crack_cut(int i, int j) const
+{
+  if (failed[i] || failed[j]) return true;
+  if (cracks != CRACKS_VISIBILITY || crack_begin[i] == crack_end[i]) return false;
+  double **x = atom->x;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const double *rho = state->rho;
+  const int dim = domain->dimension;
+  const double sij[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+  const double r2 = sij[0] * sij[0] + sij[1] * sij[1] + sij[2] * sij[2];
+  for (int k = crack_begin[i]; k < crack_end[i]; k++) {
+    const int f = crack_nodes[k];
+    const double a[3] = {x[f][0] - x[i][0], x[f][1] - x[i][1], x[f][2] - x[i][2]};
+    const double t = a[0] * sij[0] + a[1] * sij[1] + a[2] * sij[2];
+    if (t <= 0.0 || t >= r2) continue;
+    const double perp2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] - t * t / r2;
+    const double vol = (rmass ? rmass[f] : mass[type[f]]) / rho[f];
+    const double spacing_f = dim == 3 ? std::cbrt(vol) : (dim == 2 ? std::sqrt(vol) : vol);
+    if (perp2 < 0.25 * spacing_f * spacing_f) return true;
+  }
+  return false;
 }
 
 // the support of W(r, h_ij) with h_ij <= (hcap_i + hcap_j)/2
@@ -383,6 +487,8 @@ void PairSPHSolid::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (separate_every > 0) refresh_fragments();
+  crack_active = false;
+  if (cracks != CRACKS_NONE) find_cracks();
   if (tensile_eps > 0.0) artificial_stress_all();
 
   if (force->newton_pair)
@@ -725,15 +831,20 @@ void PairSPHSolid::eval_solid(const Shape &shape)
       // strength, no tension, no shear coupling): the pressure force of the
       // fluid form with max(P, 0), its volumetric strain rate, and the matching
       // p dV work, so that the contact is elastic and energy is conserved
-      if (frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) {
+      if ((frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) ||
+          (crack_active && crack_cut(i, j))) {
         const double pi_c = MAX(pres[i], 0.0) * inv_rhoij, pj_c = MAX(pres[j], 0.0) * inv_rhoij;
         const double mm = -mi * mj * gw * (pi_c + pj_c + visc);
         for (int a = 0; a < DIM; a++) fij[a] = mm * d[a];
-        const double rate = vdotr * gw;    // v_ij . grad_i W_ij
-        divi_contact += volj * rate;
+        const double rate = vdotr * gw;    // v_ij . grad_i W_ij, > 0 when approaching
+        // a unilateral contact: its volumetric rate compresses a node, and
+        // lets a compressed node relax, but an opening contact does not
+        // stretch a node that is not in compression (that tension, at the
+        // face of a crack, would pull the face apart)
+        if (rate > 0.0 || pres[i] > 0.0) divi_contact += volj * rate;
         dei += mj * (pi_c + 0.5 * visc) * rate;
         if (NEWTON || j < nlocal) {
-          drho_acc[j] += voli * rhoj * rate;
+          if (rate > 0.0 || pres[j] > 0.0) drho_acc[j] += voli * rhoj * rate;
           de[j] += mi * (pj_c + 0.5 * visc) * rate;
         }
       } else {
@@ -950,6 +1061,7 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
       const int j = jlist[jj] & NEIGHMASK;
       // atoms of different fragments meet only in contact, outside the moments
       if (frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) continue;
+      if (crack_active && crack_cut(i, j)) continue;
       double d[3], g[3];
       for (int a = 0; a < DIM; a++) {
         d[a] = xi[a] - x[j][a];
@@ -1053,8 +1165,9 @@ void PairSPHSolid::eval_crk(const Shape &shape)
       double g[3] = {0.0, 0.0, 0.0}, G[3] = {0.0, 0.0, 0.0}, fij[3] = {0.0, 0.0, 0.0};
       for (int a = 0; a < DIM; a++) g[a] = gw * d[a];
 
-      if (frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) {
-        // compressive contact of two fragments, plain kernel gradient
+      if ((frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) ||
+          (crack_active && crack_cut(i, j))) {
+        // compressive contact of two fragments (or across a crack), plain kernel gradient
         const double visc =
             monaghan_viscosity(a_visc, b_visc, hij, vdotr, rsq, ci, cs[j], rhoi, rho[j]);
         const double Q = rhoi * rhoj * visc;
@@ -1066,11 +1179,12 @@ void PairSPHSolid::eval_crk(const Shape &shape)
           vG += dv[a] * G[a];
         }
         dei += 0.5 * VV * (pj_c + 0.5 * Q) * vG * inv_mi;
-        const double rate = vdotr * gw;
-        divi_contact += Vj * rate;
+        const double rate = vdotr * gw;    // > 0 when approaching
+        // a unilateral contact (see eval_solid)
+        if (rate > 0.0 || pres[i] > 0.0) divi_contact += Vj * rate;
         if (own_j) {
           de[j] += 0.5 * VV * (pi_c + 0.5 * Q) * vG * inv_mj;
-          drho_acc[j] += Vi * rhoj * rate;
+          if (rate > 0.0 || pres[j] > 0.0) drho_acc[j] += Vi * rhoj * rate;
         }
       } else {
         double gi[3], gj[3], dn[3], gn[3];

@@ -18,6 +18,7 @@ PairStyle(sph/solid,PairSPHSolid);
 #include "sph_material_table.h"
 
 #include <string>
+#include <vector>
 
 namespace SPHFailure {
 class SolidState;
@@ -33,6 +34,7 @@ class PairSPHSolid : public Pair {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void init_list(int, class NeighList *) override;
   double init_one(int, int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -54,7 +56,18 @@ class PairSPHSolid : public Pair {
   std::string separate_id;
   int separate_every;
   class Compute *separate_compute;
-  bool solid_path;    // the full-stress loop (strength, tensile, correction or separate)
+  bool solid_path;    // the full-stress loop (strength, tensile, correction, separate or cracks)
+  // cracks: which pairs meet only in compressive contact besides those of two
+  // fragments.  PAIR: pairs with a failed node (D >= the failure threshold);
+  // VISIBILITY: also pairs whose line of sight passes through a failed node
+  enum CrackMode { CRACKS_NONE, CRACKS_PAIR, CRACKS_VISIBILITY };
+  int cracks;
+  class NeighList *list_full;        // full list (VISIBILITY): the failed neighbours of each node
+  std::vector<char> failed;          // local + ghost atoms: has failed
+  std::vector<int> crack_begin, crack_end, crack_nodes;    // failed neighbours per local atom
+  bool crack_active;                 // some local or ghost atom has failed this step
+  void find_cracks();
+  bool crack_cut(int i, int j) const;
   // the discretisation: the standard SPH forms, or the conservative
   // reproducing-kernel CRKSPH (Frontiere, Raskin & Owen 2017)
   enum Formulation { STANDARD, CRK };

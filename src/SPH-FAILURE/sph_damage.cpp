@@ -68,18 +68,26 @@ std::size_t SPHFailure::count_activated_flaws(const double *flaws, std::size_t n
 }
 
 double SPHFailure::damage_growth_rate(double c_l, double support_radius, std::size_t n_act,
-                                      std::size_t n_tot, double crack_speed_factor)
+                                      std::size_t n_tot, double crack_speed_factor,
+                                      DamageGrowth growth)
 {
   if (n_tot == 0 || n_act == 0 || !(support_radius > 0.0) || !(c_l > 0.0)) return 0.0;
-  // Owen (2005), eq. 3, weighted by the activated fraction (Spheral's convention)
-  const double fraction =
-      static_cast<double>(std::min(n_act, n_tot)) / static_cast<double>(n_tot);
-  return fraction * crack_speed_factor * c_l / support_radius;
+  const double rate = crack_speed_factor * c_l / support_radius;    // Owen (2005), eq. 3
+  const double n = static_cast<double>(std::min(n_act, n_tot));
+  switch (growth) {
+    case DamageGrowth::COUNT:
+      return n * rate;
+    case DamageGrowth::UNWEIGHTED:
+      return rate;
+    default:
+      return n / static_cast<double>(n_tot) * rate;
+  }
 }
 
-double SPHFailure::damage_cap(std::size_t n_act, std::size_t n_tot)
+double SPHFailure::damage_cap(std::size_t n_act, std::size_t n_tot, DamageGrowth growth)
 {
   if (n_tot == 0) return 0.0;
+  if (growth == DamageGrowth::UNWEIGHTED) return n_act > 0 ? 1.0 : 0.0;
   return static_cast<double>(std::min(n_act, n_tot)) / static_cast<double>(n_tot);
 }
 
@@ -115,8 +123,9 @@ DamageStepInfo GradyKippDamage::step_strain(double strain, double c_l, double su
   const double eps_act = params_.activation_history ? strain_hist : eps_now;
   info.n_active = count_activated_flaws(flaws, nflaws, eps_act);
   info.rate = damage_growth_rate(c_l, support_radius, info.n_active, nflaws,
-                                 params_.crack_speed_factor);
-  damage = advance_damage(damage, info.rate, dt, damage_cap(info.n_active, nflaws));
+                                 params_.crack_speed_factor, params_.growth);
+  damage = advance_damage(damage, info.rate, dt,
+                          damage_cap(info.n_active, nflaws, params_.growth));
   return info;
 }
 

@@ -72,8 +72,15 @@ double longitudinal_sound_speed(double bulk, double shear, double rho);
 
 /* ---------------------------------------------------------------------- */
 
+// how the activated flaws set the growth rate and the cap of eq. 3:
+//   FRACTION:   rate x n_act/n_tot, D <= n_act/n_tot (Spheral)
+//   COUNT:      rate x n_act,       D <= n_act/n_tot (Benz & Asphaug 1995; miluphcuda)
+//   UNWEIGHTED: rate once n_act >= 1, D <= 1        (Owen 2005, eq. 3 as written)
+enum class DamageGrowth { FRACTION, COUNT, UNWEIGHTED };
+
 struct DamageParams {
   double crack_speed_factor = 0.4;    // c_g / c_l (Owen 2005, eq. 3)
+  DamageGrowth growth = DamageGrowth::FRACTION;
   bool effective_strain = true;       // eps = sigma_t / ((1 - D) E)
   bool activation_history = true;     // n_act from the largest strain so far
   // throws SPHInputError unless 0 < crack_speed_factor <= 1 (a crack
@@ -89,9 +96,11 @@ double damage_strain(double sigma_t, double youngs, double damage, bool effectiv
 std::size_t count_activated_flaws(const double *flaws, std::size_t nflaws, double eps);
 // d(D^(1/3))/dt = (n_act/n_tot) factor c_l / R_s; 0 if n_tot = 0 or R_s <= 0
 double damage_growth_rate(double c_l, double support_radius, std::size_t n_act,
-                          std::size_t n_tot, double crack_speed_factor);
+                          std::size_t n_tot, double crack_speed_factor,
+                          DamageGrowth growth = DamageGrowth::FRACTION);
 // the largest damage n_act flaws allow: n_act / n_tot (0 if n_tot = 0)
-double damage_cap(std::size_t n_act, std::size_t n_tot);
+double damage_cap(std::size_t n_act, std::size_t n_tot,
+                  DamageGrowth growth = DamageGrowth::FRACTION);
 // exact advance of d(D^(1/3))/dt = rate over dt, then the cap; D in [0, 1],
 // never below 'damage' (damage is irreversible)
 double advance_damage(double damage, double rate, double dt, double cap);

@@ -211,6 +211,38 @@ TEST(DamageGrowth, ActivationCountAndRate)
   EXPECT_EQ(damage_cap(0, 0), 0.0);
 }
 
+// the three ways the activated flaws enter eq. 3 of Owen (2005)
+TEST(DamageGrowth, RateAndCapOfEachGrowthLaw)
+{
+  const double base = 0.4 * 5000.0 / 2e-3;
+  // Benz & Asphaug (1995): n_act times the rate of one crack, capped by the fraction
+  EXPECT_DOUBLE_EQ(damage_growth_rate(5000.0, 2e-3, 3, 4, 0.4, DamageGrowth::COUNT), 3 * base);
+  EXPECT_DOUBLE_EQ(damage_growth_rate(5000.0, 2e-3, 9, 4, 0.4, DamageGrowth::COUNT), 4 * base);
+  EXPECT_EQ(damage_cap(3, 4, DamageGrowth::COUNT), 0.75);
+  // eq. 3 as written: the full rate from the first active flaw on, up to D = 1
+  EXPECT_DOUBLE_EQ(damage_growth_rate(5000.0, 2e-3, 1, 4, 0.4, DamageGrowth::UNWEIGHTED), base);
+  EXPECT_DOUBLE_EQ(damage_growth_rate(5000.0, 2e-3, 4, 4, 0.4, DamageGrowth::UNWEIGHTED), base);
+  EXPECT_EQ(damage_cap(1, 4, DamageGrowth::UNWEIGHTED), 1.0);
+  EXPECT_EQ(damage_cap(0, 4, DamageGrowth::UNWEIGHTED), 0.0);
+  for (auto g : {DamageGrowth::FRACTION, DamageGrowth::COUNT, DamageGrowth::UNWEIGHTED})
+    EXPECT_EQ(damage_growth_rate(5000.0, 2e-3, 0, 4, 0.4, g), 0.0);
+
+  // one active flaw of 4, unweighted: D^(1/3) = rate t, so D = 1 at t = R_s / c_g
+  DamageParams p;
+  p.growth = DamageGrowth::UNWEIGHTED;
+  const GradyKippDamage law(p);
+  const double flaws[4] = {1e-3, 2e-2, 3e-2, 4e-2};
+  double damage = 0.0, hist = 0.0;
+  const double t_fail = 2e-3 / (0.4 * 5000.0);
+  const int n = 100;
+  for (int k = 0; k < n / 2; k++)
+    law.step_strain(1.5e-3, 5000.0, 2e-3, flaws, 4, t_fail / n, damage, hist);
+  EXPECT_NEAR(damage, 0.125, 1e-12);    // (1/2)^3 at half the time
+  for (int k = 0; k < n / 2; k++)
+    law.step_strain(1.5e-3, 5000.0, 2e-3, flaws, 4, t_fail / n, damage, hist);
+  EXPECT_NEAR(damage, 1.0, 1e-12);
+}
+
 TEST(DamageGrowth, AdvanceIsExactForConstantRate)
 {
   // D^(1/3) grows linearly: from 0, D(dt) = (rate dt)^3

@@ -748,3 +748,11 @@ def test_table_cannot_be_averaged(tmp_path):
     script = (BASE + "compute fa all sph/fragment/atom\ncompute f all sph/fragments fa\n"
               "fix af all ave/time 1 2 2 c_f[*] mode vector file frags.txt\nrun 0\n")
     expect_error(script, str(tmp_path), r"cannot be averaged; use fix ave/time with Nrepeat = 1")
+
+
+def test_history_yes_needs_fix_sph_solid(tmp_path):
+    script = (header() + "region bar block 0 10 0 5 -0.5 0.5\ncreate_atoms 1 region bar\n"
+              f"mass * {MASS}\npair_style zero 0.003\npair_coeff * *\n"
+              "compute fa all sph/fragment/atom h 0.0012 history yes\n"
+              "dump d all custom 1 d.dump id c_fa\nrun 0\n")
+    expect_error(script, str(tmp_path), r"keyword history yes needs fix sph/solid")

@@ -110,6 +110,8 @@ REFUSED = [
      r"Fix sph/damage 'd1' and fix sph/damage 'd2' both act on 36 atoms"),
     (GOOD_PAIR + GOOD_FIX + FLAWS + "group one id 1\nfix d1 all sph/damage flaws fl\n"
      "fix d2 one sph/damage flaws fl\n", r"'d1' and fix sph/damage 'd2' both act on 1 atoms"),
+    (GOOD_PAIR + GOOD_FIX + FLAWS + "fix d all sph/damage flaws fl growth number\n",
+     r"Fix sph/damage keyword growth: expected fraction, count or unweighted, got 'number'"),
     # a damaged type that converts again
     (GOOD_PAIR + GOOD_FIX + FLAWS + "fix d all sph/damage flaws fl convert 1 2 2 1\n",
      r"keyword convert: type 2 is the damaged type of type 1 and cannot itself convert \(to type 1\)"),

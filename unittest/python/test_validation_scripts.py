@@ -71,3 +71,37 @@ def test_rod_ratio_bounds_and_end_time(tmp_path):
     log.write_text("Step Time\nTENSILE_ROD nx=100 v0=10 t=0.000200004 fragments=3 converted=4\n")
     assert rod.end_time(str(tmp_path / "rod_100x25_v10")) == pytest.approx(2.00004e-4)
     assert rod.end_time(str(tmp_path / "missing")) is None
+
+
+def load_rate_scan():
+    path = os.path.join(ROOT, "examples", "tensile_rod", "rate_scan.py")
+    spec = importlib.util.spec_from_file_location("rate_scan", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_rate_scan_slope_names_and_targets():
+    scan = load_rate_scan()
+    # a pure power law size ~ rate^-0.467 gives that slope, whatever the prefactor
+    rates = [100.0, 300.0, 1000.0, 3000.0]
+    assert scan.fit_slope(rates, [2.0 * r ** -0.467 for r in rates]) == pytest.approx(-0.467)
+    assert scan.fit_slope(rates[:1], [1.0]) is None
+    assert scan.GK_SLOPE == pytest.approx(-2.63 / 5.63)
+    assert scan.strain_rate(10.0) == pytest.approx(100.0)    # 2 v0 / L, L = 0.2 m
+    m = scan.RUN_NAME.search("rod_200x50_v300_s7_vis-count")
+    assert m and m.groups() == ("200", "50", "300", "7", "vis-count")
+    m = scan.RUN_NAME.search("rod_100x25_v30")
+    assert m and m.groups() == ("100", "25", "30", None, None)
+    # the targets: within x1.5 at every rate, slope within 0.1, < 20 % failed at
+    # 100 m/s, 2-5 major pieces at 10 m/s
+    good = {"tag": "a", "nx": 200, "v0": [10.0, 100.0], "size_gk": [1.2, 0.7],
+            "failed": [0.05, 0.15], "major_at_10": [3], "slope_all": -0.5}
+    bad = dict(good, tag="b", size_gk=[1.2, 0.6], failed=[0.05, 0.25], major_at_10=[1],
+               slope_all=-0.8)
+    coarse = dict(good, tag="c", nx=100)
+    (g, b) = scan.checks([good, bad, coarse])
+    assert g["size_within_1.5_all_rates"] and g["slope_within_0.1"]
+    assert g["failed_below_20pc_at_100"] and g["2_to_5_major_at_10"]
+    assert not (b["size_within_1.5_all_rates"] or b["slope_within_0.1"] or
+                b["failed_below_20pc_at_100"] or b["2_to_5_major_at_10"])
