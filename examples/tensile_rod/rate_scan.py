@@ -136,9 +136,11 @@ def fmt(v, spec=".2f"):
     return "-" if v is None else format(v, spec)
 
 
-def write_markdown(path, rows, summaries, distances, check_rows):
+def write_markdown(path, rows, summaries, distances, check_rows, note=None):
     with open(path, "w") as fh:
         fh.write("# Tensile rod: fragment size against strain rate\n\n")
+        if note:
+            fh.write(note.strip() + "\n\n")
         fh.write(f"Grady-Kipp slope -m/(m+3) = {GK_SLOPE:.3f} (m = {analyze.WEIBULL_M}). "
                  "Size: mass-weighted mean fragment size (sqrt(area), or the length of a "
                  "piece wider than W x W); failed: mass fraction of failed nodes.\n\n")
@@ -208,6 +210,7 @@ def main(argv=None):
     ap.add_argument("out", help="folder of the runs")
     ap.add_argument("--results", default=os.path.join(os.path.dirname(__file__), "results"))
     ap.add_argument("--prefix", default="rate_scan", help="name of the result files")
+    ap.add_argument("--note", default=None, help="a paragraph for the head of the table")
     args = ap.parse_args(argv)
     rows, summaries, distances = analyse(args.out)
     if not rows:
@@ -217,7 +220,7 @@ def main(argv=None):
     os.makedirs(args.results, exist_ok=True)
     check_rows = checks(summaries)
     base = os.path.join(args.results, args.prefix)
-    write_markdown(base + ".md", rows, summaries, distances, check_rows)
+    write_markdown(base + ".md", rows, summaries, distances, check_rows, args.note)
     with open(base + ".json", "w") as fh:
         json.dump({"runs": rows, "summaries": summaries, "distances": distances,
                    "checks": check_rows, "grady_kipp_slope": GK_SLOPE}, fh, indent=2)

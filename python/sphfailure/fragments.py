@@ -145,8 +145,34 @@ def _links(pos, h=None, link=1.0, eta_max=DEFAULT_ETA_MAX, length=None):
     return i[keep], j[keep]
 
 
+def _blocked(pos, i, j, crack_pos, crack_half_spacing):
+    """Mask of the links (i, j) whose line of sight crosses a crack node: its
+    projection on the segment lies inside it and its distance from the
+    segment is below half its spacing (the visibility criterion of
+    pair_style sph/solid ``cracks visibility``)."""
+    blocked = np.zeros(len(i), dtype=bool)
+    if len(i) == 0 or len(crack_pos) == 0:
+        return blocked
+    tree = cKDTree(crack_pos)
+    mid = 0.5 * (pos[i] + pos[j])
+    reach = 0.5 * np.linalg.norm(pos[j] - pos[i], axis=1) + crack_half_spacing.max()
+    for k, near in enumerate(tree.query_ball_point(mid, reach)):
+        if not near:
+            continue
+        s = pos[j[k]] - pos[i[k]]
+        r2 = s @ s
+        a = crack_pos[near] - pos[i[k]]
+        t = a @ s
+        inside = (t > 0.0) & (t < r2)
+        perp2 = np.einsum("ij,ij->i", a, a) * r2 - t * t
+        if np.any(inside & (perp2 < crack_half_spacing[near] ** 2 * r2)):
+            blocked[k] = True
+    return blocked
+
+
 def fragment_ids(pos, ids=None, h=None, damage=None, types=None, threshold=DEFAULT_THRESHOLD,
-                 damaged_types=(), link=1.0, eta_max=DEFAULT_ETA_MAX, length=None):
+                 damaged_types=(), link=1.0, eta_max=DEFAULT_ETA_MAX, length=None,
+                 visibility=False, volumes=None, prior=None):
     """Fragment id of every node (smallest atom id of its fragment, 0 = failed).
 
     Parameters
@@ -167,6 +193,16 @@ def fragment_ids(pos, ids=None, h=None, damage=None, types=None, threshold=DEFAU
         Link length factor: linked when ``r < link * eta_max * (h_i + h_j)/2``.
     length : float, optional
         Fixed link length instead (``r < length``).
+    visibility : bool
+        No link whose line of sight crosses a failed node (as compute
+        sph/fragment/atom does where pair_style sph/solid cuts pairs across
+        cracks, its default with a damage fix); needs ``volumes``.
+    volumes : (N,) array, optional
+        Per-node volumes m/rho, for the spacing of failed nodes.
+    prior : (N,) array, optional
+        Fragment IDs of an earlier identification that fragments may only
+        split from (pair_style sph/solid ``separate``; compute sph/property/atom
+        ``fragment``): no link between nodes of different prior IDs.
     """
     pos = np.asarray(pos, dtype=float)
     if pos.ndim != 2:
@@ -184,6 +220,19 @@ def fragment_ids(pos, ids=None, h=None, damage=None, types=None, threshold=DEFAU
         return out
     sub_h = None if h is None else np.asarray(h, dtype=float)[keep]
     i, j = _links(pos[keep], sub_h, link, eta_max, length)
+    if prior is not None:
+        prior = np.asarray(prior)[keep]
+        same = prior[i] == prior[j]
+        i, j = i[same], j[same]
+    if visibility:
+        if volumes is None:
+            raise ValueError("visibility needs the per-node volumes (m/rho)")
+        volumes = np.asarray(volumes, dtype=float)
+        crack = np.flatnonzero(failed)
+        dim = pos.shape[1] if pos.shape[1] < 3 or np.ptp(pos[:, 2]) > 0 else 2
+        half = 0.5 * volumes[crack] ** (1.0 / dim)
+        cut = _blocked(pos[keep], i, j, pos[crack], half)
+        i, j = i[~cut], j[~cut]
     m = len(keep)
     graph = coo_matrix((np.ones(len(i), dtype=np.int8), (i, j)), shape=(m, m))
     ncomp, labels = connected_components(graph, directed=False)
@@ -397,7 +446,8 @@ def _resolve(frame, name, role, required):
 
 def analyse_frame(frame, damage="auto", h="auto", rho="auto", mass="auto", vol=None,
                   threshold=DEFAULT_THRESHOLD, damaged_types=(), link=1.0,
-                  eta_max=DEFAULT_ETA_MAX, length=None, default_mass=None):
+                  eta_max=DEFAULT_ETA_MAX, length=None, default_mass=None, visibility=False,
+                  prior=None):
     """Fragment ids and :class:`FragmentTable` of one dump frame.
 
     Column arguments name the dump columns to use; ``"auto"`` looks up
@@ -411,6 +461,7 @@ def analyse_frame(frame, damage="auto", h="auto", rho="auto", mass="auto", vol=N
     * ``mass``: without a mass column every node gets ``default_mass``
       (error when that is None as well).
     * ``vol`` / ``rho``: per-node volume, or density for m/rho.
+    * ``visibility``, ``prior`` (a column name): see :func:`fragment_ids`.
 
     Returns ``(frag_ids, table)``; ``frag_ids`` is aligned with the frame's
     (id-sorted) rows.
@@ -429,10 +480,19 @@ def analyse_frame(frame, damage="auto", h="auto", rho="auto", mass="auto", vol=N
         raise DumpColumnError(getattr(frame, "path", "<frame>"), "type",
                               getattr(frame, "columns", tuple(frame)),
                               "needed for damaged_types")
+    m = frame[mcol] if mcol else np.full(n, float(default_mass))
+    volumes = None
+    if visibility:
+        if vcol:
+            volumes = frame[vcol]
+        elif rcol:
+            volumes = m / frame[rcol]
+        else:
+            raise ValueError("visibility needs a volume or density column")
     frag = fragment_ids(pos, ids, frame[hcol] if hcol else None,
                         frame[dcol] if dcol else None, frame[tcol] if tcol else None,
-                        threshold, damaged_types, link, eta_max, length)
-    m = frame[mcol] if mcol else np.full(n, float(default_mass))
+                        threshold, damaged_types, link, eta_max, length, visibility=visibility,
+                        volumes=volumes, prior=frame[prior] if prior else None)
     params = {"threshold": threshold, "damage": dcol or "", "link": link, "eta_max": eta_max,
               "length": length if length is not None else "",
               "damaged_types": " ".join(str(t) for t in damaged_types)}

@@ -35,6 +35,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix.h"
 #include "force.h"
@@ -43,6 +44,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "sph_crack.h"
 #include "sph_fragment_defs.h"
 #include "sph_neigh_request.h"
 #include "sph_kernel.h"
@@ -67,6 +69,8 @@ constexpr double kDefaultEtaMax = SPHFailure::CubicSplineShape::eta_max;
 // the link distance may exceed a cutoff by this relative amount (rounding of
 // the cutoff, of cut + skin - skin, and of h in input scripts)
 constexpr double kCutoffSlack = 1.0e-10;
+// hlink of a failed atom of the group: part of a crack
+constexpr double kCrackNode = -2.0;
 
 // union-find over atom indices: parent[p] < 0 marks a root of size -parent[p].
 // The pair sweep looks up the roots of the same nodes many times: nodes one
@@ -104,7 +108,7 @@ ComputeSPHFragmentAtom::ComputeSPHFragmentAtom(LAMMPS *lmp, int narg, char **arg
     Compute(lmp, narg, arg), threshold(kDefaultThreshold), link(1.0), hconst(0.0), eta_user(0.0),
     singletons(false), compressed(false), stats(false), want_index(false), history(true),
     history_given(false), fix(nullptr),
-    list(nullptr), eta_max(kDefaultEtaMax), list_cutoff(0.0), eta_noted(false), nmax(0),
+    list(nullptr), list_full(nullptr), visibility(false), eta_max(kDefaultEtaMax), list_cutoff(0.0), eta_noted(false), nmax(0),
     fragment(nullptr), hlink(nullptr), prior(nullptr), ghostlab(nullptr), comp(nullptr),
     findex(nullptr), nfrag(0),
     ncalls(0), rounds(0), nlocalcomp(0), comm_mode(COMM_HLINK), changed(0)
@@ -316,11 +320,31 @@ void ComputeSPHFragmentAtom::init()
   // a half list: every linked pair once (see the algorithm above)
   auto *req = neighbor->add_request(this, NeighConst::REQ_OCCASIONAL);
   if (list_cutoff > 0.0) req->set_cutoff(list_cutoff);
+
+  // where pair sph/solid cuts pairs across cracks by their line of sight,
+  // a link is not made across a crack either: the failed nodes near each
+  // node come from a full list (a copy of the pair's own where it has one)
+  visibility = false;
+  if (fix && force->pair) {
+    int dim = -1;
+    const auto *flag = static_cast<const int *>(force->pair->extract("cracks_visibility", dim));
+    visibility = flag && dim == 0 && *flag == 1;
+  }
+  // (list_full is not reset: LAMMPS keeps the lists, without calling
+  // init_list again, when the requests have not changed since the last init)
+  if (visibility) {
+    auto *freq = neighbor->add_request(this, NeighConst::REQ_OCCASIONAL | NeighConst::REQ_FULL);
+    freq->set_id(1);
+    if (list_cutoff > 0.0) freq->set_cutoff(list_cutoff);
+  }
 }
 
-void ComputeSPHFragmentAtom::init_list(int, NeighList *ptr)
+void ComputeSPHFragmentAtom::init_list(int id, NeighList *ptr)
 {
-  list = ptr;
+  if (id == 1)
+    list_full = ptr;
+  else
+    list = ptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -346,10 +370,12 @@ void ComputeSPHFragmentAtom::set_active_h()
   }
   std::vector<double> hmax(ntypes + 1, 0.0);
   for (int i = 0; i < nlocal; i++) {
-    bool active = (mask[i] & groupbit) && !type_failed[type[i]];
+    const bool node = (mask[i] & groupbit) != 0;
+    bool active = node && !type_failed[type[i]];
     if (active && damage && !(damage[i] < threshold)) active = false;
     const double hi = h ? h[i] : hconst;
-    hlink[i] = (active && hi > 0.0) ? hi : -1.0;
+    // -2: a failed atom of the group (a crack node), -1: no node
+    hlink[i] = (active && hi > 0.0) ? hi : (node && !active ? kCrackNode : -1.0);
     if (hlink[i] > hmax[type[i]]) hmax[type[i]] = hlink[i];    // (rarely taken)
     prior[i] = separated ? separated[i] : 0.0;
   }
@@ -399,6 +425,8 @@ void ComputeSPHFragmentAtom::local_components()
   // In a solid most listed pairs are in one set already: a node that joined
   // the set of i points at its root (set below), so that one load of
   // parent[j] settles the pair without a distance check.
+  if (visibility) crack_points_near();
+
   ufparent.assign(nall, -1);
   int *parent = ufparent.data();
   const double *const xx = x[0];
@@ -423,7 +451,10 @@ void ComputeSPHFragmentAtom::local_components()
       const double dy = xi[1] - xj[1];
       const double dz = xi[2] - xj[2];
       const double cut = fac * (hi + hj);
-      if (dx * dx + dy * dy + dz * dz < cut * cut) {
+      if (dx * dx + dy * dy + dz * dz < cut * cut &&
+          !(visibility && crack_end[i] > crack_begin[i] &&
+            SPHFailure::line_of_sight_blocked(xi, xj, crack_points.data() + 4 * crack_begin[i],
+                                              crack_end[i] - crack_begin[i]))) {
         const int rj = uf_find(parent, j);
         if (rj != ri) ri = uf_link(parent, ri, rj);
         if (j != ri) parent[j] = ri;
@@ -457,6 +488,46 @@ void ComputeSPHFragmentAtom::local_components()
   for (int i = 0; i < nlocal; i++) assign(i);
   nlocalcomp = static_cast<int>(label.size());
   for (int i = nlocal; i < nall; i++) assign(i);
+}
+
+/* ----------------------------------------------------------------------
+   visibility: the crack nodes (failed atoms of the group, local or ghost)
+   near each active local atom, as points x, y, z, (s_f/2)^2
+------------------------------------------------------------------------- */
+
+void ComputeSPHFragmentAtom::crack_points_near()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  int dim;
+  const auto *rho = static_cast<const double *>(fix->extract("rho", dim));
+  neighbor->build_one(list_full);
+  crack_begin.assign(nlocal, 0);
+  crack_end.assign(nlocal, 0);
+  crack_points.clear();
+  const int inum = list_full->inum;
+  const int *ilist = list_full->ilist;
+  const int *numneigh = list_full->numneigh;
+  int **firstneigh = list_full->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    crack_begin[i] = static_cast<int>(crack_points.size() / 4);
+    if (hlink[i] > 0.0) {
+      const int *jlist = firstneigh[i];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        const int f = jlist[jj] & NEIGHMASK;
+        if (hlink[f] != kCrackNode) continue;
+        const double vol = (rmass ? rmass[f] : mass[type[f]]) / rho[f];
+        crack_points.insert(crack_points.end(),
+                            {x[f][0], x[f][1], x[f][2],
+                             SPHFailure::crack_half_spacing_sq(vol, domain->dimension)});
+      }
+    }
+    crack_end[i] = static_cast<int>(crack_points.size() / 4);
+  }
 }
 
 /* ----------------------------------------------------------------------

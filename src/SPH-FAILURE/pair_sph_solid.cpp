@@ -85,6 +85,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
   corrected = false;
   separate_every = 0;
   separate_compute = nullptr;
+  cracks_setting = CRACKS_AUTO;
   cracks = CRACKS_NONE;
   list_full = nullptr;
   crack_active = false;
@@ -183,15 +184,17 @@ void PairSPHSolid::settings(int narg, char **arg)
       continue;
     } else if (key == "cracks") {
       if (val == "none")
-        cracks = CRACKS_NONE;
+        cracks_setting = CRACKS_NONE;
       else if (val == "pair")
-        cracks = CRACKS_PAIR;
+        cracks_setting = CRACKS_PAIR;
       else if (val == "visibility")
-        cracks = CRACKS_VISIBILITY;
+        cracks_setting = CRACKS_VISIBILITY;
+      else if (val == "auto")
+        cracks_setting = CRACKS_AUTO;
       else
         error->all(FLERR,
-                   "Pair style sph/solid keyword cracks: expected none, pair or visibility, got "
-                   "'{}'",
+                   "Pair style sph/solid keyword cracks: expected auto, none, pair or visibility, "
+                   "got '{}'",
                    val);
     } else if (key == "gradient") {
       if (val == "plain")
@@ -367,6 +370,9 @@ void PairSPHSolid::init_style()
                "formulation has no velocity reconstruction)");
   if (formulation == CRK && domain->dimension == 1)
     error->all(FLERR, "Pair style sph/solid: formulation crk needs dimension 2 or 3");
+  cracks = cracks_setting;
+  if (cracks == CRACKS_AUTO)
+    cracks = modify->get_fix_by_style("^sph/damage$").empty() ? CRACKS_NONE : CRACKS_VISIBILITY;
   // the CRKSPH loop is the full-stress loop for fluids and solids alike
   solid_path = formulation == CRK || table.any_strength() || tensile_eps > 0.0 || corrected ||
       separate_every > 0 || cracks != CRACKS_NONE;
@@ -389,7 +395,8 @@ void PairSPHSolid::init_style()
   // the failed neighbours of a node must all be known on its rank, which a
   // half list does not give (with newton on, a pair with a ghost is listed on
   // one of the two ranks only)
-  list_full = nullptr;
+  // (no reset of list_full: LAMMPS keeps the lists, without calling
+  // init_list again, when the requests have not changed since the last init)
   if (cracks == CRACKS_VISIBILITY) neighbor->add_request(this, NeighConst::REQ_FULL)->set_id(1);
 }
 
@@ -415,64 +422,74 @@ void PairSPHSolid::find_cracks()
   const int *type = atom->type;
   const int *t2m = table.type_map();
   failed.resize(nall);
-  int any = 0;
+  bigint nfailed = 0;
   for (int i = 0; i < nall; i++) {
     failed[i] = (t2m[type[i]] >= 0 && damage[i] >= SPHFailure::kFragmentDefaultThreshold) ? 1 : 0;
-    any |= failed[i];
+    nfailed += failed[i];
   }
-  crack_active = any != 0;
-  if (!crack_active || cracks != CRACKS_VISIBILITY) return;
-  crack_begin.assign(nlocal, 0);
-  crack_end.assign(nlocal, 0);
-  crack_nodes.clear();
-  const int inum = list_full->inum;
-  const int *ilist = list_full->ilist;
-  const int *numneigh = list_full->numneigh;
-  int **firstneigh = list_full->firstneigh;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    crack_begin[i] = static_cast<int>(crack_nodes.size());
-    if (!failed[i]) {
-      const int *jlist = firstneigh[i];
-      for (int jj = 0; jj < numneigh[i]; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (failed[j]) crack_nodes.push_back(j);
-      }
-    }
-    crack_end[i] = static_cast<int>(crack_nodes.size());
+  crack_active = nfailed > 0;
+  if (!crack_active || cracks != CRACKS_VISIBILITY) {
+    crack_nfailed = -1;
+    return;
   }
-}
 
-// Whether the pair (i, j), i a local atom, meets only in contact: one of them
-// has failed, or (visibility) a failed node f lies between them, its
-// projection on the segment inside it and its distance from the segment
-// below half its spacing (m/rho)^(1/d): a line of failed nodes one spacing
-// apart then cuts every pair that crosses it.  This is the visibility
-// criterion of meshfree fracture (Belytschko et al. 1996) with the failed
-// nodes as the crack.
-bool PairSPHSolid::crack_cut(int i, int j) const
-{
-  if (failed[i] || failed[j]) return true;
-  if (cracks != CRACKS_VISIBILITY || crack_begin[i] == crack_end[i]) return false;
+  // Per local atom, the failed nodes that may lie between it and a partner.
+  // Between re-neighbourings an index names the same atom and a failed node
+  // stays failed, so the lists change only when the neighbour lists are
+  // rebuilt or more nodes have failed; positions and spacings are read anew
+  // every step.
   double **x = atom->x;
+  const bool rebuilt = update->setupflag || neighbor->lastcall == update->ntimestep ||
+      nall != crack_nall;
+  if (rebuilt || nfailed != crack_nfailed) {
+    crack_nfailed = nfailed;
+    crack_nall = nall;
+    // a node between i and j is closer to i than j, which is within the pair
+    // cutoff of i's type (the support of the capped h), plus the motion
+    // until the next re-neighbouring
+    const int ntypes = atom->ntypes;
+    std::vector<double> reach2(ntypes + 1, 0.0);
+    for (int it = 1; it <= ntypes; it++) {
+      for (int jt = 1; jt <= ntypes; jt++) reach2[it] = std::max(reach2[it], cutsq[it][jt]);
+      reach2[it] = std::pow(std::sqrt(reach2[it]) + neighbor->skin, 2);
+    }
+    crack_begin.assign(nlocal, 0);
+    crack_end.assign(nlocal, 0);
+    crack_index.clear();
+    const int inum = list_full->inum;
+    const int *ilist = list_full->ilist;
+    const int *numneigh = list_full->numneigh;
+    int **firstneigh = list_full->firstneigh;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      crack_begin[i] = static_cast<int>(crack_index.size());
+      if (!failed[i]) {
+        const int *jlist = firstneigh[i];
+        for (int jj = 0; jj < numneigh[i]; jj++) {
+          const int f = jlist[jj] & NEIGHMASK;
+          if (!failed[f]) continue;
+          const double dx = x[f][0] - x[i][0], dy = x[f][1] - x[i][1], dz = x[f][2] - x[i][2];
+          if (dx * dx + dy * dy + dz * dz < reach2[type[i]]) crack_index.push_back(f);
+        }
+      }
+      crack_end[i] = static_cast<int>(crack_index.size());
+    }
+  }
+
+  // the points of this step, contiguous: x, y, z and (s_f / 2)^2
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
-  const int *type = atom->type;
   const double *rho = state->rho;
   const int dim = domain->dimension;
-  const double sij[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-  const double r2 = sij[0] * sij[0] + sij[1] * sij[1] + sij[2] * sij[2];
-  for (int k = crack_begin[i]; k < crack_end[i]; k++) {
-    const int f = crack_nodes[k];
-    const double a[3] = {x[f][0] - x[i][0], x[f][1] - x[i][1], x[f][2] - x[i][2]};
-    const double t = a[0] * sij[0] + a[1] * sij[1] + a[2] * sij[2];
-    if (t <= 0.0 || t >= r2) continue;
-    const double perp2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] - t * t / r2;
-    const double vol = (rmass ? rmass[f] : mass[type[f]]) / rho[f];
-    const double spacing_f = dim == 3 ? std::cbrt(vol) : (dim == 2 ? std::sqrt(vol) : vol);
-    if (perp2 < 0.25 * spacing_f * spacing_f) return true;
+  crack_points.resize(4 * crack_index.size());
+  double *p = crack_points.data();
+  for (const int f : crack_index) {
+    p[0] = x[f][0];
+    p[1] = x[f][1];
+    p[2] = x[f][2];
+    p[3] = SPHFailure::crack_half_spacing_sq((rmass ? rmass[f] : mass[type[f]]) / rho[f], dim);
+    p += 4;
   }
-  return false;
 }
 
 // the support of W(r, h_ij) with h_ij <= (hcap_i + hcap_j)/2
@@ -832,7 +849,7 @@ void PairSPHSolid::eval_solid(const Shape &shape)
       // fluid form with max(P, 0), its volumetric strain rate, and the matching
       // p dV work, so that the contact is elastic and energy is conserved
       if ((frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) ||
-          (crack_active && crack_cut(i, j))) {
+          (crack_active && crack_cut(i, j, x[i], x[j]))) {
         const double pi_c = MAX(pres[i], 0.0) * inv_rhoij, pj_c = MAX(pres[j], 0.0) * inv_rhoij;
         const double mm = -mi * mj * gw * (pi_c + pj_c + visc);
         for (int a = 0; a < DIM; a++) fij[a] = mm * d[a];
@@ -1061,7 +1078,7 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
       const int j = jlist[jj] & NEIGHMASK;
       // atoms of different fragments meet only in contact, outside the moments
       if (frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) continue;
-      if (crack_active && crack_cut(i, j)) continue;
+      if (crack_active && crack_cut(i, j, x[i], x[j])) continue;
       double d[3], g[3];
       for (int a = 0; a < DIM; a++) {
         d[a] = xi[a] - x[j][a];
@@ -1166,7 +1183,7 @@ void PairSPHSolid::eval_crk(const Shape &shape)
       for (int a = 0; a < DIM; a++) g[a] = gw * d[a];
 
       if ((frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) ||
-          (crack_active && crack_cut(i, j))) {
+          (crack_active && crack_cut(i, j, x[i], x[j]))) {
         // compressive contact of two fragments (or across a crack), plain kernel gradient
         const double visc =
             monaghan_viscosity(a_visc, b_visc, hij, vdotr, rsq, ci, cs[j], rhoi, rho[j]);
@@ -1334,5 +1351,10 @@ void *PairSPHSolid::extract(const char *name, int &dim)
   if (strcmp(name, "eta_max") == 0) return eta_max > 0.0 ? &eta_max : nullptr;
   if (strcmp(name, "alpha") == 0) return &alpha;
   if (strcmp(name, "beta") == 0) return &beta;
+  // 1 when this run cuts pairs across cracks by the visibility criterion (valid after init)
+  if (strcmp(name, "cracks_visibility") == 0) {
+    crack_visibility_flag = cracks == CRACKS_VISIBILITY ? 1 : 0;
+    return &crack_visibility_flag;
+  }
   return nullptr;
 }

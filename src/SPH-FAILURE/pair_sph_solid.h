@@ -14,6 +14,7 @@ PairStyle(sph/solid,PairSPHSolid);
 #define LMP_PAIR_SPH_SOLID_H
 
 #include "pair.h"
+#include "sph_crack.h"
 
 #include "sph_material_table.h"
 
@@ -60,14 +61,33 @@ class PairSPHSolid : public Pair {
   // cracks: which pairs meet only in compressive contact besides those of two
   // fragments.  PAIR: pairs with a failed node (D >= the failure threshold);
   // VISIBILITY: also pairs whose line of sight passes through a failed node
-  enum CrackMode { CRACKS_NONE, CRACKS_PAIR, CRACKS_VISIBILITY };
-  int cracks;
+  // AUTO (the default): VISIBILITY where a fix sph/damage can fail nodes, else NONE
+  enum CrackMode { CRACKS_NONE, CRACKS_PAIR, CRACKS_VISIBILITY, CRACKS_AUTO };
+  int cracks_setting;    // as given
+  int cracks;            // as used in this run
   class NeighList *list_full;        // full list (VISIBILITY): the failed neighbours of each node
   std::vector<char> failed;          // local + ghost atoms: has failed
-  std::vector<int> crack_begin, crack_end, crack_nodes;    // failed neighbours per local atom
+  // failed nodes within the kernel support of each local atom: x, y, z and
+  // (s_f/2)^2 of each, entries crack_begin[i] .. crack_end[i] - 1
+  std::vector<int> crack_begin, crack_end, crack_index;
+  std::vector<double> crack_points;
+  bigint crack_nfailed = -1;    // failed local + ghost atoms when the lists were built
+  int crack_nall = -1;          // local + ghost atoms then
+  int crack_visibility_flag = 0;    // for extract()
   bool crack_active;                 // some local or ghost atom has failed this step
   void find_cracks();
-  bool crack_cut(int i, int j) const;
+
+  // Whether the pair (i, j), i a local atom, meets only in contact: one of
+  // them has failed, or (visibility) its line of sight crosses a failed node
+  // (sph_crack.h).  xi, xj: positions.
+  bool crack_cut(int i, int j, const double *xi, const double *xj) const
+  {
+    if (failed[i] | failed[j]) return true;
+    if (cracks != CRACKS_VISIBILITY) return false;
+    return SPHFailure::line_of_sight_blocked(
+        xi, xj, crack_points.data() + 4 * static_cast<size_t>(crack_begin[i]),
+        crack_end[i] - crack_begin[i]);
+  }
   // the discretisation: the standard SPH forms, or the conservative
   // reproducing-kernel CRKSPH (Frontiere, Raskin & Owen 2017)
   enum Formulation { STANDARD, CRK };

@@ -80,7 +80,8 @@ enum class DamageGrowth { FRACTION, COUNT, UNWEIGHTED };
 
 struct DamageParams {
   double crack_speed_factor = 0.4;    // c_g / c_l (Owen 2005, eq. 3)
-  DamageGrowth growth = DamageGrowth::FRACTION;
+  // COUNT: chosen from the tensile-rod rate scan (examples/tensile_rod/results)
+  DamageGrowth growth = DamageGrowth::COUNT;
   bool effective_strain = true;       // eps = sigma_t / ((1 - D) E)
   bool activation_history = true;     // n_act from the largest strain so far
   // throws SPHInputError unless 0 < crack_speed_factor <= 1 (a crack

@@ -17,6 +17,14 @@
 using namespace SPHFailure;
 
 namespace {
+// the tests of the growth law below work out the fraction law (Spheral's)
+// by hand; the other laws are tested in RateAndCapOfEachGrowthLaw
+GradyKippDamage fraction_law()
+{
+  DamageParams p;
+  p.growth = DamageGrowth::FRACTION;
+  return GradyKippDamage(p);
+}
 
 // R diag(l) R^T for a rotation R from a unit quaternion
 void rotated_tensor(const double l[3], const double quat[4], double out[6])
@@ -291,7 +299,7 @@ namespace {
 // it carries is the damaged one, (1 - D) E eps, as the strength and EOS
 // scaling give it
 struct Node {
-  GradyKippDamage model;
+  GradyKippDamage model = fraction_law();
   std::vector<double> flaws;
   double support_radius;
   double damage = 0.0, hist = 0.0;
@@ -320,7 +328,7 @@ TEST(DamageODE, OnsetAtWeakestFlaw)
   // strain steps of 2^-12 and E = 8: the strain is exact; the weakest
   // flaw 37 * 2^-12 is reached exactly at step 37
   const double de = std::ldexp(1.0, -12);
-  Node node{GradyKippDamage(), {37 * de, 50 * de}, 0.1};
+  Node node{fraction_law(), {37 * de, 50 * de}, 0.1};
   for (int n = 0; n < 60; ++n) {
     const DamageStepInfo info = node.step(n * de, 1e-3);
     EXPECT_EQ(info.strain, n * de);
@@ -338,7 +346,7 @@ TEST(DamageODE, OnsetAtWeakestFlaw)
   const auto ids = std::vector<int64_t>{1, 2, 3, 4, 5, 6, 7, 8};
   const FlawTable t = seed_flaws(ids, 8.8e10, 2.63, 1e-6, 99, ids);
   for (std::size_t i = 0; i < t.size(); ++i) {
-    GradyKippDamage model;
+    GradyKippDamage model = fraction_law();
     double d = 0.0, hist = 0.0;
     const double deps = t.weakest(i) / 100.37;
     int onset = -1;
@@ -382,7 +390,7 @@ TEST(DamageODE, MatchesClosedFormWithActivationSchedule)
       x = std::min(x + rate * (t - 3.0), 1.0);
       return x * x * x;
     };
-    Node node{GradyKippDamage(), {1e-3 * (1 - dt / 2), 1e-3 * (2 - dt / 2), 1e-3 * (3 - dt / 2)},
+    Node node{fraction_law(), {1e-3 * (1 - dt / 2), 1e-3 * (2 - dt / 2), 1e-3 * (3 - dt / 2)},
               rs};
     double worst = 0.0;
     bool hit_cap1 = false;
@@ -434,7 +442,7 @@ TEST(DamageODE, NoGrowthWithoutModulusOrFlaws)
 {
   const std::vector<double> flaws = {1e-3};
   const double s[6] = {1.0, 0, 0, 0, 0, 0};
-  GradyKippDamage model;
+  GradyKippDamage model = fraction_law();
   DamageInput in;
   in.stress = s;
   in.pressure = -1.0;
@@ -475,7 +483,7 @@ TEST(DamageODE, SeededNodeFailsCompletely)
   const auto ids = std::vector<int64_t>{10, 20, 30};
   const FlawTable t = seed_flaws(ids, 8.8e10, 2.63, 1e-6, 7, ids);
   for (std::size_t i = 0; i < t.size(); ++i) {
-    GradyKippDamage model;
+    GradyKippDamage model = fraction_law();
     double d = 0.0, hist = 0.0;
     const double c_l = 5821.0, rs = 2.0e-3, dt = 1e-8;
     const double edot = 1e4;

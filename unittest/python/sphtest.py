@@ -70,7 +70,9 @@ def expect_error(script, workdir, pattern, nprocs=1):
 # A damaging, fragmenting steel strip (2-D, 24 spacings long, stretched at
 # 150 m/s and shaken across): every part of the SPH state becomes non-trivial
 # within a few hundred steps.  Shared by the tests of restart files, data
-# files and split runs.  STRIP_BOX + STRIP_ATOMS + strip_styles() is a run;
+# files and split runs.  (cracks none, growth fraction: with the package's
+# defaults the strip fails too fast for plastic flow to remain at step 300;
+# no per-atom state belongs to the crack model.)  STRIP_BOX + STRIP_ATOMS + strip_styles() is a run;
 # the box alone is what read_data needs before the fixes.
 STRIP_BOX = """
 units si
@@ -98,12 +100,12 @@ STRIP_MATFILE = os.path.join(POTENTIALS, "steinberg1996.sphmat")
 
 _STRIP_STYLES = """
 compute frag all sph/fragment/atom damaged_types 2
-pair_style sph/solid kernel cubic tensile 0.3 4 separate frag 20
+pair_style sph/solid kernel cubic tensile 0.3 4 separate frag 20 cracks none
 pair_coeff * * {matfile} steel_304 steel_304
 fix sph all sph/solid {h} cfl 0.25
 fix 2d all enforce2d
 fix flaws all sph/flaws seed 77
-fix dmg all sph/damage flaws flaws convert 1 2 strain pseudoplastic
+fix dmg all sph/damage flaws flaws convert 1 2 strain pseudoplastic growth fraction
 neighbor $(0.5*v_dx) bin
 compute st all sph/property/atom rho e h sxx syy szz sxy epsp epsp_rate damage p
 """

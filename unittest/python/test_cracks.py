@@ -95,4 +95,17 @@ def test_two_ranks_cut_as_one(tmp_path):
 def test_bad_cracks_value(tmp_path):
     expect_error(SCRIPT.format(data=DATA, cracks="cracks yes", crack=COLUMN,
                                formulation="standard"), str(tmp_path),
-                 r"keyword cracks: expected none, pair or visibility, got 'yes'")
+                 r"keyword cracks: expected auto, none, pair or visibility, got 'yes'")
+
+
+def test_default_cuts_cracks_where_a_damage_fix_is_defined(tmp_path):
+    """cracks auto (the default): visibility with fix sph/damage, none without"""
+    # flaws that never activate (strains above 2): the column is failed from the start
+    damage = ("fix fl all sph/flaws seed 1 weibull 1e3 9\n"
+              "fix dmg all sph/damage flaws fl\n")
+    script = SCRIPT.format(data=DATA, cracks="", crack=COLUMN, formulation="standard")
+    with_fix = script.replace("fix 2d all enforce2d\n", "fix 2d all enforce2d\n" + damage)
+    th = run_lammps(with_fix, str(tmp_path / "dmg")).thermo[0]
+    assert np.max(th["v_vl"]) < -0.9
+    th = run_lammps(script, str(tmp_path / "plain")).thermo[0]
+    assert np.max(th["v_vl"]) > -0.2

@@ -731,3 +731,31 @@ def test_thermo_reader_agrees_with_lammps_logfile(tmp_path):
     assert len(ours) == 2 and len(theirs) == 1     # LogFile drops a run without "Loop time"
     for k, v in theirs[0].items():
         np.testing.assert_array_equal(ours[0][k], v)
+
+
+def test_offline_fragments_visibility_and_prior():
+    """fragment_ids as compute sph/fragment/atom with cracks visibility and history"""
+    from sphfailure.fragments import fragment_ids
+    dx = 1.0e-3
+    gx, gy = np.meshgrid(np.arange(20) + 0.5, np.arange(6) + 0.5)
+    pos = np.column_stack([gx.ravel() * dx, gy.ravel() * dx, np.zeros(gx.size)])
+    h = np.full(len(pos), 1.3 * dx)
+    vol = np.full(len(pos), dx * dx)
+    column = np.isclose(pos[:, 0], 10.5 * dx)
+    damage = np.where(column, 1.0, 0.0)
+    # the kernel reaches across a failed column one node wide: one fragment by distance
+    assert len(np.unique(fragment_ids(pos, h=h, damage=damage))) == 2    # (0 and one ID)
+    cut = fragment_ids(pos, h=h, damage=damage, visibility=True, volumes=vol)
+    assert len(np.unique(cut[cut > 0])) == 2
+    assert np.all(cut[pos[:, 0] < 10 * dx] == cut[0])
+    # a hole (one failed node) does not split
+    hole = np.zeros(len(pos))
+    hole[np.flatnonzero(column)[2]] = 1.0
+    one = fragment_ids(pos, h=h, damage=hole, visibility=True, volumes=vol)
+    assert len(np.unique(one[one > 0])) == 1
+    # prior IDs: two halves named apart earlier stay apart, though linked
+    prior = np.where(pos[:, 0] < 10 * dx, 1, 2)
+    two = fragment_ids(pos, h=h, prior=prior)
+    assert len(np.unique(two)) == 2
+    with pytest.raises(ValueError, match="volumes"):
+        fragment_ids(pos, h=h, damage=damage, visibility=True)

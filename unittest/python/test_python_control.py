@@ -202,7 +202,9 @@ def test_run_until_the_rod_breaks():
         assert counts[-1] >= 2 and all(c == 1 for c in counts[:-1]), counts
         assert s.step == 100 * len(counts)
         table = s.fragment_table()
-        _, offline = fragments.analyse_frame(s.snapshot())
+        # the example cuts pairs across cracks (its fix sph/damage makes
+        # pair_style sph/solid default to cracks visibility): so do the links
+        _, offline = fragments.analyse_frame(s.snapshot(), visibility=True)
         assert len(table) == len(offline) == counts[-1]
         np.testing.assert_array_equal(table.id, offline.id)
         np.testing.assert_allclose(table.mass, offline.mass, rtol=1e-12)
@@ -398,7 +400,8 @@ def test_bad_keyword_and_missing_file_errors():
                 as ei:
             problems.tensile_rod(s, nx=10, strain="bogus")
         # the failing line of the example's input, before variable substitution
-        assert ei.value.command == "fix dmg all sph/damage flaws flaws convert 1 2 strain ${strain}"
+        assert ei.value.command == ("fix dmg all sph/damage flaws flaws convert 1 2 strain ${strain} "
+                                    "growth ${growth}")
         assert ei.value.lammps_message.startswith("ERROR")
     with pytest.raises(FileNotFoundError, match="nosuch.sphmat"):
         problems.tensile_rod(None, matfile="nosuch.sphmat")

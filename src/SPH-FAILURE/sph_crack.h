@@ -1,0 +1,45 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPH-FAILURE package for LAMMPS: the visibility criterion of a crack
+
+   A crack is a set of failed nodes.  The line of sight of two nodes i, j
+   crosses it where a failed node f projects onto the segment x_i x_j
+   inside it and lies closer to the segment than half its spacing s_f: a
+   line of failed nodes one spacing apart then blocks every segment that
+   crosses it, and a single failed node is a hole that blocks only the
+   segments through it.  This is the visibility criterion of meshfree
+   fracture methods (Belytschko et al. 1996) with the failed nodes as the
+   crack surface; pair sph/solid cuts the interaction of such pairs to
+   compressive contact, and compute sph/fragment/atom makes no link across.
+------------------------------------------------------------------------- */
+
+#ifndef SPH_FAILURE_CRACK_H
+#define SPH_FAILURE_CRACK_H
+
+namespace SPHFailure {
+
+// points: n failed nodes as x, y, z, (s_f / 2)^2, contiguous
+inline bool line_of_sight_blocked(const double *xi, const double *xj, const double *points, int n)
+{
+  const double sx = xj[0] - xi[0], sy = xj[1] - xi[1], sz = xj[2] - xi[2];
+  const double r2 = sx * sx + sy * sy + sz * sz;
+  const double *end = points + 4 * n;
+  for (const double *p = points; p < end; p += 4) {
+    const double ax = p[0] - xi[0], ay = p[1] - xi[1], az = p[2] - xi[2];
+    const double t = ax * sx + ay * sy + az * sz;
+    if (t <= 0.0 || t >= r2) continue;
+    // squared distance from the segment, times r2 (no division)
+    if ((ax * ax + ay * ay + az * az) * r2 - t * t < p[3] * r2) return true;
+  }
+  return false;
+}
+
+// (s_f / 2)^2 of a failed node of volume m / rho in dimension dim
+inline double crack_half_spacing_sq(double volume, int dim)
+{
+  const double s2 = dim == 3 ? __builtin_cbrt(volume * volume) : (dim == 2 ? volume : volume * volume);
+  return 0.25 * s2;
+}
+
+}    // namespace SPHFailure
+
+#endif
