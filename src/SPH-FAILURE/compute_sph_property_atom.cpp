@@ -93,7 +93,8 @@ double ComputeSPHPropertyAtom::value(int quantity, int i) const
   const double m = atom->rmass ? atom->rmass[i] : atom->mass[itype];
   const double rho = state->rho[i];
   const double *S = state->stress[i];
-  const double D = state->damage[i];
+  // the damage that scales the stress (0 for a breeding parent)
+  const double D = state->stress_damage(i);
   // the material response of the current state, as the integrator evaluates it
   NodeResponse r;
   if (mat && quantity != RHO && quantity != ENERGY && quantity != HSML && quantity != MASS &&
@@ -140,7 +141,7 @@ double ComputeSPHPropertyAtom::value(int quantity, int i) const
     case EPSP_RATE:
       return state->eps_p_rate[i];
     case DAMAGE:
-      return D;
+      return state->damage[i];
     case FRAGMENT:
       return state->fragment[i];
     case TEMPERATURE:

@@ -14,6 +14,19 @@
    An atom whose damage reaches the threshold is converted to its damaged
    type (keyword convert): it keeps its mass, momentum and energy and
    becomes a damaged species with D = 1 (no tension, no strength).
+
+   Mode breed (Owen 2005, eqs. 4-5): a node of original mass m0 whose damage
+   D grows keeps its strength unscaled and its mass at m_U = (1 - D) m0; the
+   mass D m0 goes to a damaged node of the damaged type, bred on the parent
+   (ID = parent ID + k * offset, k = 1, 2, ... the parent's generation) at
+   the next re-neighbouring and fed at the end of every step while it is
+   within the parent's kernel support: the parcel dm brings its momentum
+   dm v_U, energy dm e_U and volume dm / rho_U; the kinetic energy the
+   merging of velocities loses becomes internal energy of the bred node, so
+   mass, momentum and energy are conserved to round-off.  Beyond the
+   support the link breaks and the parent breeds its next node.  A parent
+   whose damage reaches the threshold converts in place with the mass it
+   still has.
 ------------------------------------------------------------------------- */
 
 #include "fix_sph_damage.h"
@@ -25,6 +38,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -32,6 +46,9 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "library.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -41,13 +58,26 @@ using namespace FixConst;
 using namespace SPHFailure;
 
 static constexpr int kStateCols = 3;    // strain, largest strain, activated flaws
+// mode breed: original mass, partner ID (parent: its bred node; bred node:
+// its parent; 0: none), number of nodes the parent has bred
+static constexpr int kBreedCols = 3;
+static constexpr int kM0 = 3, kPartner = 4, kGeneration = 5;
+// what a parent passes to its bred node in a step: mass, momentum (3),
+// kinetic energy, internal energy, volume, force (3), rate of internal energy,
+// rate of volume
+static constexpr int kInflowCols = 12;
+// a parent passes mass once it owes more than this fraction of m0 (round-off
+// of (1 - D) m0 is far below it)
+static constexpr double kMinParcel = 1.0e-12;
 
 /* ---------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), flawfix(nullptr), core(nullptr), table(nullptr), threshold(1.0),
     pseudoplastic(false),
-    state(nullptr), nconverted(0), nmax_old(0), data_warned(false)
+    state(nullptr), ncols(kStateCols), nconverted(0), nmax_old(0), breed(false),
+    inflow(nullptr), nmax_inflow(0), twin_offset(0), nbred(0), mass_bred(0.0),
+    data_warned(false)
 {
   restart_peratom = 1;
   restart_global = 1;
@@ -57,7 +87,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   size_peratom_cols = kStateCols;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 5;
   global_freq = 1;
   extvector = 0;
   nevery = 1;
@@ -135,6 +165,13 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR,
                    "Fix {} keyword growth: expected fraction, count or unweighted, got '{}'",
                    style, val);
+    } else if (key == "mode") {
+      if (val == "convert")
+        breed = false;
+      else if (val == "breed")
+        breed = true;
+      else
+        error->all(FLERR, "Fix {} keyword mode: expected convert or breed, got '{}'", style, val);
     } else if (key == "activation") {
       if (val == "history")
         params.activation_history = true;
@@ -145,8 +182,8 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
                    style, val);
     } else {
       error->all(FLERR,
-                 "Unknown fix {} keyword '{}' (expected flaws, convert, crack_speed, threshold, "
-                 "strain, effective, growth or activation)",
+                 "Unknown fix {} keyword '{}' (expected flaws, convert, mode, crack_speed, "
+                 "threshold, strain, effective, growth or activation)",
                  style, key);
     }
     iarg += 2;
@@ -164,6 +201,32 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
                  "convert (to type {})",
                  style, p.second, p.first, convert_to[p.second]);
 
+  bred_types.assign(ntypes + 1, 0);
+  if (breed) {
+    if (pairs.empty())
+      error->all(FLERR,
+                 "Fix {} mode breed: keyword 'convert TYPE DAMAGEDTYPE' is required (the type "
+                 "whose nodes breed and the damaged type of the bred nodes)",
+                 style);
+    if (!atom->rmass_flag)
+      error->all(FLERR,
+                 "Fix {} mode breed: bred nodes take mass from their parents, which needs "
+                 "per-atom masses (an atom style with rmass, or fix property/atom rmass)",
+                 style);
+    if (atom->map_style == Atom::MAP_NONE)
+      error->all(FLERR,
+                 "Fix {} mode breed: finds the bred node of a parent by its ID, which needs an "
+                 "atom map (atom_modify map array or hash)",
+                 style);
+    if (domain->triclinic)
+      error->all(FLERR, "Fix {} mode breed: a triclinic box is not supported", style);
+    for (const auto &p : pairs) bred_types[p.first] = 1;
+    ncols = kStateCols + kBreedCols;
+    comm_reverse = kInflowCols;
+    comm_forward = 1;    // the masses of the ghosts, after the transfers
+  }
+  size_peratom_cols = ncols;
+
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -174,11 +237,14 @@ FixSPHDamage::~FixSPHDamage()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(state);
+  memory->destroy(inflow);
 }
 
 int FixSPHDamage::setmask()
 {
-  return END_OF_STEP | PRE_FORCE;
+  int mask = END_OF_STEP | PRE_FORCE;
+  if (breed) mask |= PRE_EXCHANGE;
+  return mask;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -206,6 +272,18 @@ void FixSPHDamage::init()
     error->all(FLERR, "Fix {} keyword flaws: '{}' is not the ID of a fix sph/flaws", style,
                flaws_id);
   core = &SPHFailureLinks::solid_state(lmp, fmt::format("Fix {}", style));
+  if (breed && twin_offset > 0) {
+    // atoms added after breeding began could take the IDs of future bred nodes
+    bigint foreign = 0, foreign_all = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->tag[i] > twin_offset && !damaged_type[atom->type[i]]) foreign++;
+    MPI_Allreduce(&foreign, &foreign_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (foreign_all > 0)
+      error->all(FLERR,
+                 "Fix {} mode breed: {} atoms have IDs above {} and are not of a damaged type: "
+                 "atoms added after breeding began would share the IDs of bred nodes",
+                 style, foreign_all, twin_offset);
+  }
   table = &SPHFailureLinks::material_table(lmp, fmt::format("Fix {}", style));
   const int ntypes = atom->ntypes;
   for (int t = 1; t <= ntypes; t++) {
@@ -231,6 +309,19 @@ void FixSPHDamage::setup_pre_force(int)
   const int *type = atom->type;
   for (int i = 0; i < nlocal; i++)
     if (damaged_type[type[i]]) core->damage[i] = 1.0;
+  if (!breed) return;
+  // the pair reads the masses of ghost atoms, which change with breeding: a
+  // per-atom mass without ghost communication leaves them unset
+  int bad = 0, bad_all = 0;
+  const int nall = nlocal + atom->nghost;
+  for (int i = nlocal; i < nall; i++)
+    if (!(atom->rmass[i] > 0.0)) bad = 1;
+  MPI_Allreduce(&bad, &bad_all, 1, MPI_INT, MPI_MAX, world);
+  if (bad_all)
+    error->all(FLERR,
+               "Fix {} mode breed: ghost atoms have no per-atom mass (use fix property/atom "
+               "rmass ghost yes)",
+               style);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -244,6 +335,17 @@ void FixSPHDamage::end_of_step()
   const double dt = core->step_dt();    // the step just taken (cfl may have changed update->dt)
   const Kernel &kernel = table->kernel();
   int nconv = 0;
+  bigint ntransfer = 0, npending = 0;
+  double passed = 0.0;
+  if (breed) {
+    const int nall = nlocal + atom->nghost;
+    if (nall > nmax_inflow) {
+      nmax_inflow = atom->nmax;
+      memory->destroy(inflow);
+      memory->create(inflow, nmax_inflow, kInflowCols, "sph/damage:inflow");
+    }
+    std::fill(&inflow[0][0], &inflow[0][0] + (size_t) nall * kInflowCols, 0.0);
+  }
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -253,7 +355,9 @@ void FixSPHDamage::end_of_step()
     }
     const Material *mat = table->of_type(type[i]);
     if (!mat || mat->strength->is_fluid()) continue;
-    const double D = core->damage[i];
+    const bool breeds = bred_types[type[i]] != 0;
+    // a breeding parent is undamaged material: its stress is not scaled
+    const double D = breeds ? 0.0 : core->damage[i];
     // the EOS response of the corrected state (P_eff, c)
     const NodeResponse r = material_response(*mat, {core->rho[i], core->energy[i], D}, false);
     const double p_eff = r.p_eff, c = r.cs;
@@ -280,28 +384,276 @@ void FixSPHDamage::end_of_step()
     state[i][2] = static_cast<double>(info.n_active);
 
     if (convert_to[type[i]] && core->damage[i] >= threshold) {
+      // conversion; a breeding parent converts with the mass it still has
       type[i] = convert_to[type[i]];
       core->damage[i] = 1.0;
       for (int k = 0; k < 6; k++) core->stress[i][k] = 0.0;
       nconv++;
+      continue;
     }
+    if (!breeds || !(core->damage[i] > 0.0)) continue;
+
+    // eq. 4: the parent keeps (1 - D) m0; what it owes goes to its bred node
+    double *rmass = atom->rmass;
+    if (state[i][kM0] == 0.0) state[i][kM0] = rmass[i];
+    const double m0 = state[i][kM0];
+    const double target = (1.0 - core->damage[i]) * m0;
+    const double dm = rmass[i] - target;
+    if (!(dm > kMinParcel * m0)) continue;
+    int j = -1;
+    const auto partner = static_cast<tagint>(state[i][kPartner]);
+    if (partner > 0) {
+      j = atom->map(partner);
+      if (j >= 0) {
+        j = domain->closest_image(i, j);
+        double **x = atom->x;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double reach = kernel.support(core->hsml[i]);
+        // within the kernel support the node is always local or a ghost,
+        // whatever the decomposition; beyond it the link breaks
+        if (dx * dx + dy * dy + dz * dz >= reach * reach) j = -1;
+      }
+      if (j < 0) state[i][kPartner] = 0.0;
+    }
+    if (j < 0) {
+      npending++;    // bred at the next re-neighbouring (pre_exchange)
+      continue;
+    }
+    const double *v = atom->v[i];
+    double *in = inflow[j];
+    in[0] += dm;
+    for (int k = 0; k < 3; k++) in[1 + k] += dm * v[k];
+    in[4] += 0.5 * dm * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    in[5] += dm * core->energy[i];
+    in[6] += dm / core->rho[i];
+    // the parcel takes its share of the force of the last evaluation, which
+    // the next half kick applies: the parent keeps its acceleration and the
+    // total force stays zero (momentum conserved through the kick)
+    double *f = atom->f[i];
+    const double share = dm / rmass[i];
+    for (int k = 0; k < 3; k++) {
+      in[7 + k] += share * f[k];
+      f[k] -= share * f[k];
+    }
+    // and its share of the rates of the last evaluation, which the next
+    // step's predictor-corrector applies (energy exchanged pair by pair
+    // stays balanced)
+    in[10] += dm * core->denergy[i];
+    in[11] += dm * core->drho[i] / (core->rho[i] * core->rho[i]);
+    rmass[i] = target;
+    passed += dm;
+    ntransfer++;
   }
-  bigint nc = nconv, nc_all = 0;
-  MPI_Allreduce(&nc, &nc_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nc_all > 0) {
-    nconverted += nc_all;
+  double counts[4] = {static_cast<double>(nconv), static_cast<double>(ntransfer),
+                      static_cast<double>(npending), passed};
+  double counts_all[4];
+  MPI_Allreduce(counts, counts_all, 4, MPI_DOUBLE, MPI_SUM, world);
+  if (counts_all[1] > 0.0) {
+    comm->reverse_comm(this);
+    receive_inflow();
+    // LAMMPS sends per-atom masses to ghosts only when it re-neighbours
+    comm->forward_comm(this);
+    mass_bred += counts_all[3];
+  }
+  if (counts_all[0] > 0.0) {
+    nconverted += static_cast<bigint>(counts_all[0]);
     // the damaged type may have another neighbour cutoff: rebuild the lists
     next_reneighbor = update->ntimestep + 1;
   }
+  // parents without a bred node breed one at the next step's re-neighbouring
+  if (counts_all[2] > 0.0) next_reneighbor = update->ntimestep + 1;
 }
 
 /* ----------------------------------------------------------------------
-   global vector: atoms with D > 0, atoms with D >= threshold, converted so far
+   mode breed: a bred node takes in what its parent passed this step (after
+   the reverse communication, on its owner).  Momentum and energy are
+   conserved: the merged velocity is the centre-of-mass velocity, and the
+   kinetic energy that merging loses becomes internal energy.  The volumes
+   add (the density is the mass over the summed volume m / rho), and so do
+   the forces of the last evaluation (the next half kick applies them).
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::receive_inflow()
+{
+  const int nlocal = atom->nlocal;
+  double *rmass = atom->rmass;
+  double **v = atom->v;
+  for (int j = 0; j < nlocal; j++) {
+    const double *in = inflow[j];
+    const double dm = in[0];
+    if (!(dm > 0.0)) continue;
+    const double m = rmass[j], mnew = m + dm;
+    double vnew[3], ke_before = in[4], ke_after = 0.0;
+    for (int k = 0; k < 3; k++) {
+      ke_before += 0.5 * m * v[j][k] * v[j][k];
+      vnew[k] = (m * v[j][k] + in[1 + k]) / mnew;
+      ke_after += 0.5 * mnew * vnew[k] * vnew[k];
+    }
+    const double rho = core->rho[j];
+    const double volume = m / rho + in[6];
+    const double volume_rate = -m * core->drho[j] / (rho * rho) - in[11];
+    core->energy[j] = (m * core->energy[j] + in[5] + (ke_before - ke_after)) / mnew;
+    core->denergy[j] = (m * core->denergy[j] + in[10]) / mnew;
+    core->rho[j] = mnew / volume;
+    core->drho[j] = -core->rho[j] * core->rho[j] * volume_rate / mnew;
+    for (int k = 0; k < 3; k++) {
+      v[j][k] = vnew[k];
+      atom->f[j][k] += in[7 + k];
+    }
+    rmass[j] = mnew;
+  }
+}
+
+int FixSPHDamage::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  const double *rmass = atom->rmass;
+  for (int i = 0; i < n; i++) buf[i] = rmass[list[i]];
+  return n;
+}
+
+void FixSPHDamage::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rmass = atom->rmass;
+  for (int i = 0; i < n; i++) rmass[first + i] = buf[i];
+}
+
+int FixSPHDamage::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < kInflowCols; k++) buf[m++] = inflow[i][k];
+  return m;
+}
+
+void FixSPHDamage::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < kInflowCols; k++) inflow[list[i]][k] += buf[m++];
+}
+
+/* ----------------------------------------------------------------------
+   mode breed: parents that owe mass and have no bred node within reach get
+   one, at the re-neighbouring that end_of_step requested.  It is created on
+   the parent's rank (lammps_create_atoms at a position inside this rank's
+   sub-domain), then put exactly on the parent, which it copies (the whole
+   state of fix sph/solid, velocity, groups, image) except its type (the
+   damaged type), its mass (what the parent owes), and its stress and
+   damage (none: D = 1).  Its ID depends only on the parent's ID and
+   generation, so it is the same on any number of ranks.
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::pre_exchange()
+{
+  if (next_reneighbor != update->ntimestep) return;
+  breed_twins();
+}
+
+void FixSPHDamage::breed_twins()
+{
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  const double *rmass = atom->rmass;
+  double **x = atom->x;
+  std::vector<int> parents;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || !bred_types[type[i]] || state[i][kPartner] != 0.0) continue;
+    const double m0 = state[i][kM0];
+    if (!(m0 > 0.0) || !(core->damage[i] > 0.0)) continue;
+    if (rmass[i] - (1.0 - core->damage[i]) * m0 > kMinParcel * m0) parents.push_back(i);
+  }
+  bigint nnew = parents.size(), nnew_all = 0;
+  MPI_Allreduce(&nnew, &nnew_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nnew_all == 0) return;
+
+  if (twin_offset == 0) {
+    tagint maxtag = 0, maxtag_all = 0;
+    for (int i = 0; i < nlocal; i++) maxtag = MAX(maxtag, tag[i]);
+    MPI_Allreduce(&maxtag, &maxtag_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    twin_offset = maxtag_all;
+  }
+  const int n = static_cast<int>(parents.size());
+  // every rank calls lammps_create_atoms (it is collective), with non-null
+  // arrays also where it creates nothing (null ones mean 'no IDs given')
+  std::vector<tagint> ids(n + 1);
+  std::vector<int> types(n + 1);
+  std::vector<double> xs(3 * (n + 1)), vs(3 * (n + 1));
+  std::vector<imageint> images(n + 1);
+  int overflow = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = parents[k];
+    const double generation = state[i][kGeneration] + 1.0;
+    const double id = static_cast<double>(tag[i]) + generation * static_cast<double>(twin_offset);
+    if (id >= static_cast<double>(MAXTAGINT)) overflow = 1;
+    ids[k] = overflow ? 0 : static_cast<tagint>(id);
+    types[k] = convert_to[type[i]];
+    for (int d = 0; d < 3; d++) {
+      // inside this rank's sub-domain, so that this rank creates it
+      const double lo = domain->sublo[d], hi = domain->subhi[d];
+      xs[3 * k + d] = std::min(std::max(x[i][d], lo), std::nextafter(hi, lo));
+      vs[3 * k + d] = atom->v[i][d];
+    }
+    images[k] = atom->image[i];
+  }
+  int overflow_all = 0;
+  MPI_Allreduce(&overflow, &overflow_all, 1, MPI_INT, MPI_MAX, world);
+  if (overflow_all)
+    error->all(FLERR,
+               "Fix {} mode breed: the ID of a bred node (parent ID + generation x {}) exceeds "
+               "the largest atom ID {} of this LAMMPS build",
+               style, twin_offset, MAXTAGINT);
+
+  // the ghosts are rebuilt after pre_exchange; the new atoms take their slots
+  atom->nghost = 0;
+  const bigint natoms_before = atom->natoms;
+  lammps_create_atoms(lmp, n, ids.data(), types.data(), xs.data(), vs.data(), images.data(), 0);
+  if (atom->natoms != natoms_before + nnew_all)
+    error->all(FLERR, "Fix {} mode breed: {} nodes were to be bred, {} were created", style,
+               nnew_all, atom->natoms - natoms_before);
+
+  // lammps_create_atoms appended them in order and may have grown the arrays
+  double *rm = atom->rmass;
+  const int first = atom->nlocal - n;
+  for (int k = 0; k < n; k++) {
+    const int i = parents[k], j = first + k;
+    if (atom->tag[j] != ids[k])
+      error->one(FLERR, "Fix {} mode breed: bred node {} is not where it was created", style,
+                 ids[k]);
+    const double owed = rm[i] - (1.0 - core->damage[i]) * state[i][kM0];
+    core->clone_state(i, j);
+    for (int d = 0; d < 3; d++) atom->x[j][d] = atom->x[i][d];
+    atom->image[j] = atom->image[i];
+    atom->mask[j] = atom->mask[i];
+    rm[j] = owed;
+    rm[i] -= owed;
+    core->damage[j] = 1.0;
+    for (int c = 0; c < 6; c++) core->stress[j][c] = 0.0;
+    core->eps_p[j] = 0.0;
+    for (int c = 0; c < ncols; c++) state[j][c] = 0.0;
+    state[j][kPartner] = static_cast<double>(atom->tag[i]);
+    state[i][kPartner] = static_cast<double>(ids[k]);
+    state[i][kGeneration] += 1.0;
+  }
+  double local_bred = 0.0;
+  for (int k = 0; k < n; k++) local_bred += rm[first + k];
+  double all_bred = 0.0;
+  MPI_Allreduce(&local_bred, &all_bred, 1, MPI_DOUBLE, MPI_SUM, world);
+  mass_bred += all_bred;
+  nbred += nnew_all;
+}
+
+/* ----------------------------------------------------------------------
+   global vector: atoms with D > 0, atoms with D >= threshold, converted so
+   far, nodes bred so far, mass passed to bred nodes so far
 ------------------------------------------------------------------------- */
 
 double FixSPHDamage::compute_vector(int n)
 {
   if (n == 2) return static_cast<double>(nconverted);
+  if (n == 3) return static_cast<double>(nbred);
+  if (n == 4) return mass_bred;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double count = 0.0, all = 0.0;
@@ -317,22 +669,22 @@ double FixSPHDamage::compute_vector(int n)
 
 void FixSPHDamage::grow_arrays(int nmax)
 {
-  memory->grow(state, nmax, kStateCols, "sph/damage:state");
+  memory->grow(state, nmax, ncols, "sph/damage:state");
   for (int i = nmax_old; i < nmax; i++)
-    for (int k = 0; k < kStateCols; k++) state[i][k] = 0.0;
+    for (int k = 0; k < ncols; k++) state[i][k] = 0.0;
   array_atom = state;
   nmax_old = nmax;
 }
 
 void FixSPHDamage::copy_arrays(int i, int j, int)
 {
-  for (int k = 0; k < kStateCols; k++) state[j][k] = state[i][k];
+  for (int k = 0; k < ncols; k++) state[j][k] = state[i][k];
 }
 
 void FixSPHDamage::set_arrays(int i)
 {
   if (keep_data_state(i)) return;
-  for (int k = 0; k < kStateCols; k++) state[i][k] = 0.0;
+  for (int k = 0; k < ncols; k++) state[i][k] = 0.0;
 }
 
 bool FixSPHDamage::keep_data_state(int i)
@@ -344,21 +696,21 @@ bool FixSPHDamage::keep_data_state(int i)
 
 int FixSPHDamage::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < kStateCols; k++) buf[k] = state[i][k];
-  return kStateCols;
+  for (int k = 0; k < ncols; k++) buf[k] = state[i][k];
+  return ncols;
 }
 
 int FixSPHDamage::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < kStateCols; k++) state[nlocal][k] = buf[k];
-  return kStateCols;
+  for (int k = 0; k < ncols; k++) state[nlocal][k] = buf[k];
+  return ncols;
 }
 
 int FixSPHDamage::pack_restart(int i, double *buf)
 {
-  buf[0] = kStateCols + 1;
-  for (int k = 0; k < kStateCols; k++) buf[1 + k] = state[i][k];
-  return kStateCols + 1;
+  buf[0] = ncols + 1;
+  for (int k = 0; k < ncols; k++) buf[1 + k] = state[i][k];
+  return ncols + 1;
 }
 
 void FixSPHDamage::unpack_restart(int nlocal, int nth)
@@ -367,32 +719,35 @@ void FixSPHDamage::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const int size = static_cast<int>(extra[nlocal][m]);
-  if (size != kStateCols + 1)
+  if (size != ncols + 1)
     error->one(FLERR, "Fix {} {}: restart file has {} values per atom, this version expects {}",
-               style, id, size - 1, kStateCols);
+               style, id, size - 1, ncols);
   m++;
-  for (int k = 0; k < kStateCols; k++) state[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < ncols; k++) state[nlocal][k] = extra[nlocal][m++];
 }
 
 int FixSPHDamage::size_restart(int)
 {
-  return kStateCols + 1;
+  return ncols + 1;
 }
 
 int FixSPHDamage::maxsize_restart()
 {
-  return kStateCols + 1;
+  return ncols + 1;
 }
 
-// version 2: the first layout with a signature
+// version 2: the first layout with a signature; mode breed adds three columns
 static const char *kDamageSignature = "sph/damage 2 strain:1 strain_max:1 n_active:1";
+static const char *kBreedSignature =
+    "sph/damage 2 strain:1 strain_max:1 n_active:1 breed m0:1 partner:1 generation:1";
 
 void FixSPHDamage::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
   RestartRecord rec;
-  rec.signature = kDamageSignature;
-  rec.values = {static_cast<double>(nconverted)};
+  rec.signature = breed ? kBreedSignature : kDamageSignature;
+  rec.values = {static_cast<double>(nconverted), static_cast<double>(nbred), mass_bred,
+                static_cast<double>(twin_offset)};
   const std::string bytes = pack_record(rec);
   int size = static_cast<int>(bytes.size());
   fwrite(&size, sizeof(int), 1, fp);
@@ -407,12 +762,19 @@ void FixSPHDamage::restart(char *buf)
                "Fix {} {}: the restart file has no layout signature (written by an earlier "
                "version of the fix); its per-atom state cannot be read safely by this version",
                style, id);
-  if (rec.signature != kDamageSignature)
+  const char *expected = breed ? kBreedSignature : kDamageSignature;
+  if (rec.signature != expected)
     error->all(FLERR,
-               "Fix {} {}: the restart file's per-atom layout '{}' differs from this version's "
-               "'{}'; the file cannot be read by this version",
-               style, id, rec.signature, kDamageSignature);
+               "Fix {} {}: the restart file's per-atom layout '{}' differs from this fix's "
+               "'{}' (mode convert and mode breed store different state); the file cannot be "
+               "read by this fix",
+               style, id, rec.signature, expected);
   nconverted = static_cast<bigint>(rec.values.at(0));
+  if (rec.values.size() >= 4) {
+    nbred = static_cast<bigint>(rec.values[1]);
+    mass_bred = rec.values[2];
+    twin_offset = static_cast<tagint>(rec.values[3]);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -423,14 +785,14 @@ void FixSPHDamage::restart(char *buf)
 void FixSPHDamage::write_data_section_size(int, int &nx, int &ny)
 {
   nx = atom->nlocal;
-  ny = kStateCols + 1;
+  ny = ncols + 1;
 }
 
 void FixSPHDamage::write_data_section_pack(int, double **buf)
 {
   for (int i = 0; i < atom->nlocal; i++) {
     buf[i][0] = ubuf(atom->tag[i]).d;
-    for (int k = 0; k < kStateCols; k++) buf[i][1 + k] = state[i][k];
+    for (int k = 0; k < ncols; k++) buf[i][1 + k] = state[i][k];
   }
 }
 
@@ -438,16 +800,21 @@ void FixSPHDamage::write_data_section_keyword(int, FILE *fp)
 {
   error->warning(FLERR,
                  "Fix {} {}: data files keep the strain history of every atom but not the "
-                 "count of converted atoms (f_{}[3]), which starts from 0 after read_data",
-                 style, id, id);
+                 "counts of converted and bred atoms (f_{}[3], f_{}[4], f_{}[5]), which start "
+                 "from 0 after read_data{}",
+                 style, id, id, id, id,
+                 breed ? "; bred nodes keep their IDs, and new ones are numbered from the "
+                         "largest ID then" : "");
   fmt::print(fp, "\n{}\n\n", id);
 }
 
 void FixSPHDamage::write_data_section(int, FILE *fp, int n, double **buf, int)
 {
-  for (int i = 0; i < n; i++)
-    fmt::print(fp, "{} {:.17g} {:.17g} {:.17g}\n", static_cast<tagint>(ubuf(buf[i][0]).i),
-               buf[i][1], buf[i][2], buf[i][3]);
+  for (int i = 0; i < n; i++) {
+    fmt::print(fp, "{}", static_cast<tagint>(ubuf(buf[i][0]).i));
+    for (int k = 1; k <= ncols; k++) fmt::print(fp, " {:.17g}", buf[i][k]);
+    fmt::print(fp, "\n");
+  }
 }
 
 bigint FixSPHDamage::read_data_skip_lines(char *)
@@ -469,16 +836,16 @@ void FixSPHDamage::read_data_section(char *keyword, int n, char *buf, tagint id_
     const std::string line = utils::trim(utils::trim_comment(next));
     next = eol ? eol + 1 : next + strlen(next);
     const auto words = utils::split_words(line);
-    if (words.size() != kStateCols + 1)
+    if (words.size() != static_cast<std::size_t>(ncols) + 1)
       error->all(FLERR,
-                 "Fix {} data section {}: expected 'atom-ID strain strain_max n_active', got "
+                 "Fix {} data section {}: expected 'atom-ID strain strain_max n_active{}', got "
                  "'{}'",
-                 style, keyword, line);
+                 style, keyword, breed ? " m0 partner generation" : "", line);
     const int i = atom->map(utils::tnumeric(FLERR, words[0], false, lmp) + id_offset);
     if (i < 0 || i >= atom->nlocal) continue;
     if (static_cast<int>(from_data.size()) < atom->nlocal) from_data.resize(atom->nlocal, 0);
     from_data[i] = 1;
-    for (int k = 0; k < kStateCols; k++)
+    for (int k = 0; k < ncols; k++)
       state[i][k] = utils::numeric(FLERR, words[1 + k], false, lmp);
   }
   if (mapflag) {
@@ -487,13 +854,26 @@ void FixSPHDamage::read_data_section(char *keyword, int n, char *buf, tagint id_
   }
   if (!data_warned && comm->me == 0)
     error->warning(FLERR,
-                   "Fix {} {}: the count of converted atoms (f_{}[3]) is not in data files and "
-                   "starts from 0",
-                   style, id, id);
+                   "Fix {} {}: the counts of converted and bred atoms (f_{}[3], f_{}[4], "
+                   "f_{}[5]) are not in data files and start from 0",
+                   style, id, id, id, id);
   data_warned = true;
 }
 
 double FixSPHDamage::memory_usage()
 {
-  return (double) atom->nmax * kStateCols * sizeof(double);
+  return (double) atom->nmax * ncols * sizeof(double) +
+      (double) nmax_inflow * kInflowCols * sizeof(double);
+}
+
+// "bred_types": per type (1..ntypes), 1 if its nodes breed (mode breed), for
+// fix sph/solid (their stress is not scaled by 1 - D) and pair sph/solid
+void *FixSPHDamage::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "bred_types") == 0 && breed) {
+    dim = 1;
+    return bred_types.data();
+  }
+  return nullptr;
 }

@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    SPH-FAILURE package for LAMMPS
    fix sph/damage: Grady-Kipp / Benz-Asphaug scalar damage growth from the
-   flaws of fix sph/flaws, and conversion of failed atoms to a damaged type.
+   flaws of fix sph/flaws, and conversion of failed atoms to a damaged type
+   or breeding of damaged nodes (Owen 2005, eqs. 4-5).
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -35,6 +36,12 @@ class FixSPHDamage : public Fix {
   void init() override;
   void setup_pre_force(int) override;
   void end_of_step() override;
+  void pre_exchange() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  void *extract(const char *, int &) override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -69,9 +76,21 @@ class FixSPHDamage : public Fix {
   bool pseudoplastic;    // strain measure: sigma_t / E (+ plastic strain)
   std::vector<int> convert_to;      // type -> damaged type (0 = none)
   std::vector<int> damaged_type;    // 1 if the type is a damaged species
-  double **state;                   // per atom: strain, largest strain, activated flaws
-  bigint nconverted;                // atoms converted so far
+  double **state;    // per atom: strain, largest strain, activated flaws
+                     // [breed: original mass, partner ID, nodes bred]
+  int ncols;         // columns of state
+  bigint nconverted;    // atoms converted so far
   int nmax_old;
+  // mode breed (Owen 2005, eqs. 4-5)
+  bool breed;
+  std::vector<int> bred_types;    // per type: 1 if its nodes breed (extract "bred_types")
+  double **inflow;                // per local and ghost atom: what its parent passed this step
+  int nmax_inflow;
+  tagint twin_offset;    // ID of a bred node = parent ID + generation * twin_offset
+  bigint nbred;          // damaged nodes bred so far
+  double mass_bred;      // mass passed to bred nodes so far
+  void breed_twins();
+  void receive_inflow();
   bool data_warned;    // the data file's lost global state was named
   // atoms whose state a data-file section gave: read_data resets the
   // attributes of the atoms it created (set_arrays) after reading all sections

@@ -333,6 +333,16 @@ void FixSPHSolid::init()
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix {} cannot be used with run_style {} (use run_style verlet)", style,
                update->integrate_style);
+  // types whose failed fraction separate damaged nodes carry (fix
+  // sph/damage mode breed): their own stress is not scaled by 1 - D
+  unscaled_damage.assign(atom->ntypes + 1, 0);
+  for (auto *dmg : modify->get_fix_by_style("^sph/damage$")) {
+    int dim = 0;
+    const auto *bred = static_cast<const int *>(dmg->extract("bred_types", dim));
+    if (!bred || dim != 1) continue;
+    for (int t = 1; t <= atom->ntypes; t++)
+      if (bred[t]) unscaled_damage[t] = 1;
+  }
   // step 2 of the initialisation order (sph_solid_state.h) must have run
   if (!configured)
     error->all(FLERR, "Fix {} requires pair_style sph/solid (it configures what this fix "
@@ -554,14 +564,15 @@ void FixSPHSolid::refresh_derived()
       pressure[i] = soundspeed[i] = shear[i] = yield_cache[i] = 0.0;
       continue;
     }
-    const NodeResponse r = material_response(
-        *mat, {rho[i], energy[i], damage[i], eps_p[i], eps_p_rate[i]}, solid);
+    const double D = stress_damage(i);
+    const NodeResponse r =
+        material_response(*mat, {rho[i], energy[i], D, eps_p[i], eps_p_rate[i]}, solid);
     pressure[i] = r.p_eff;
     soundspeed[i] = r.cs;
     if (!solid) continue;
     shear[i] = r.G;
     yield_cache[i] = r.Y;
-    effective_stress(stress[i], damage[i], r.p_eff, sigma[i]);
+    effective_stress(stress[i], D, r.p_eff, sigma[i]);
   }
 }
 

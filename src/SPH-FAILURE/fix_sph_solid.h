@@ -12,6 +12,7 @@ FixStyle(sph/solid,FixSPHSolid);
 #ifndef LMP_FIX_SPH_SOLID_H
 #define LMP_FIX_SPH_SOLID_H
 
+#include "atom.h"
 #include "fix.h"
 
 #include "sph_solid_state.h"
@@ -68,8 +69,17 @@ class FixSPHSolid : public Fix, public SPHFailure::SolidState {
   void prepare() override;
   double h_cap(int itype) const override { return hcap[itype]; }
   double step_dt() const override { return dt_step; }
+  double stress_damage(int i) const override
+  {
+    const int t = atom->type[i];
+    return (t < static_cast<int>(unscaled_damage.size()) && unscaled_damage[t]) ? 0.0 : damage[i];
+  }
+  void clone_state(int from, int to) override { copy_arrays(from, to, 0); }
 
  private:
+  // per type: 1 if its damage does not scale its stress (fix sph/damage mode
+  // breed carries the failed fraction by separate damaged nodes)
+  std::vector<char> unscaled_damage;
   SPHFailure::PairPhysics physics;
   bool configured;    // configure() and prepare() ran in this initialisation
   bool in_setup;      // pre_force called for the setup force evaluation

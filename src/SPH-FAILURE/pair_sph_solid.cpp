@@ -370,9 +370,25 @@ void PairSPHSolid::init_style()
                "formulation has no velocity reconstruction)");
   if (formulation == CRK && domain->dimension == 1)
     error->all(FLERR, "Pair style sph/solid: formulation crk needs dimension 2 or 3");
+  // a fix sph/damage in mode breed carries the failed material by bred
+  // damaged nodes that sit on their parents: as crack nodes they would cut
+  // every pair of their parent, so breeding and the crack criteria exclude
+  // each other
+  const auto damage_fixes = modify->get_fix_by_style("^sph/damage$");
+  std::string breeding_fix;
+  for (auto *dmg : damage_fixes) {
+    int dim = 0;
+    if (dmg->extract("bred_types", dim) && dim == 1) breeding_fix = dmg->id;
+  }
   cracks = cracks_setting;
   if (cracks == CRACKS_AUTO)
-    cracks = modify->get_fix_by_style("^sph/damage$").empty() ? CRACKS_NONE : CRACKS_VISIBILITY;
+    cracks = (damage_fixes.empty() || !breeding_fix.empty()) ? CRACKS_NONE : CRACKS_VISIBILITY;
+  if (cracks != CRACKS_NONE && !breeding_fix.empty())
+    error->all(FLERR,
+               "Pair style sph/solid keyword cracks {}: cannot be combined with fix sph/damage "
+               "'{}' in mode breed (its damaged nodes sit on their parents and would cut their "
+               "pairs; use cracks none or auto, or mode convert)",
+               cracks == CRACKS_PAIR ? "pair" : "visibility", breeding_fix);
   // the CRKSPH loop is the full-stress loop for fluids and solids alike
   solid_path = formulation == CRK || table.any_strength() || tensile_eps > 0.0 || corrected ||
       separate_every > 0 || cracks != CRACKS_NONE;

@@ -104,6 +104,13 @@ class SolidState {
   virtual double h_cap(int type) const = 0;
   // time step of the step being taken (the cfl update may change update->dt)
   virtual double step_dt() const = 0;
+  // the damage that scales the stress of atom i: its damage D, or 0 for a
+  // type whose failed fraction is carried by separate damaged nodes (fix
+  // sph/damage mode breed, Owen 2005 eqs. 4-5)
+  virtual double stress_damage(int i) const = 0;
+  // the whole integrated state of local atom 'from' copied to local atom
+  // 'to' (a node bred by fix sph/damage starts as a copy of its parent)
+  virtual void clone_state(int from, int to) = 0;
 
  protected:
   ~SolidState() = default;

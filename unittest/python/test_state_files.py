@@ -78,14 +78,14 @@ def test_data_file_round_trip(tmp_path, nprocs):
     dt = re.search(r"^DT (\S+)", run.output, re.M).group(1)
     # what data files cannot hold is named when the file is written
     assert re.search(r"WARNING: Fix sph/flaws flaws: .*global flaw distribution", run.output)
-    assert re.search(r"WARNING: Fix sph/damage dmg: .*count of converted atoms", run.output)
+    assert re.search(r"WARNING: Fix sph/damage dmg: .*counts of converted and bred atoms", run.output)
     assert re.search(r"WARNING: Fix sph/solid sph: .*adaptive time step", run.output)
     # a fresh script: the box, the styles and fixes, then the data file with
     # the sections of the fixes
     second = BOX + styles(h="") + READ_DATA + f"timestep {dt}\nrun 0\n" + \
         DUMP.format(name="after.dump") + "run 100\n" + DUMP.format(name="cont.dump")
     run = run_lammps(second, str(tmp_path), nprocs=nprocs)
-    assert re.search(r"WARNING: Fix sph/damage dmg: .*converted atoms.*starts from 0", run.output)
+    assert re.search(r"WARNING: Fix sph/damage dmg: .*converted and bred atoms.*start from 0", run.output)
     before, after = state(tmp_path / "before.dump"), state(tmp_path / "after.dump")
     assert_nontrivial(before)
     assert_close(before, after, 0.0, "state after read_data")
