@@ -69,6 +69,7 @@ static constexpr int kInflowCols = 12;
 // a parent passes mass once it owes more than this fraction of m0 (round-off
 // of (1 - D) m0 is far below it)
 static constexpr double kMinParcel = 1.0e-12;
+static constexpr double BIG_GAP = 1.0e300;
 
 /* ---------------------------------------------------------------------- */
 
@@ -272,6 +273,19 @@ void FixSPHDamage::init()
     error->all(FLERR, "Fix {} keyword flaws: '{}' is not the ID of a fix sph/flaws", style,
                flaws_id);
   core = &SPHFailureLinks::solid_state(lmp, fmt::format("Fix {}", style));
+  if (breed && twin_offset == 0) {
+    // after read_data: the offset is the smallest ID distance of a bred
+    // atom from its parent (every parent's first bred atom is at 1 x offset)
+    double gap = BIG_GAP, gap_all = BIG_GAP;
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double partner = state[i][kPartner];
+      const double tag = static_cast<double>(atom->tag[i]);
+      if (damaged_type[atom->type[i]] && partner > 0.0 && tag > partner)
+        gap = MIN(gap, tag - partner);
+    }
+    MPI_Allreduce(&gap, &gap_all, 1, MPI_DOUBLE, MPI_MIN, world);
+    if (gap_all < BIG_GAP) twin_offset = static_cast<tagint>(gap_all);
+  }
   if (breed && twin_offset > 0) {
     // atoms added after breeding began could take the IDs of future bred nodes
     bigint foreign = 0, foreign_all = 0;
@@ -538,8 +552,7 @@ void FixSPHDamage::unpack_reverse_comm(int n, int *list, double *buf)
    the parent's rank (lammps_create_atoms at a position inside this rank's
    sub-domain), then put exactly on the parent, which it copies (the whole
    state of fix sph/solid, velocity, groups, image) except its type (the
-   damaged type), its mass (what the parent owes), and its stress and
-   damage (none: D = 1).  Its ID depends only on the parent's ID and
+   damaged type), its mass (what the parent owes) and its damage (D = 1).  Its ID depends only on the parent's ID and
    generation, so it is the same on any number of ranks.
 ------------------------------------------------------------------------- */
 
@@ -628,9 +641,9 @@ void FixSPHDamage::breed_twins()
     atom->mask[j] = atom->mask[i];
     rm[j] = owed;
     rm[i] -= owed;
+    // a damaged species: D = 1, no tension, no shear (its deviatoric stress
+    // and plastic strain are the parent's history, as for a converted atom)
     core->damage[j] = 1.0;
-    for (int c = 0; c < 6; c++) core->stress[j][c] = 0.0;
-    core->eps_p[j] = 0.0;
     for (int c = 0; c < ncols; c++) state[j][c] = 0.0;
     state[j][kPartner] = static_cast<double>(atom->tag[i]);
     state[i][kPartner] = static_cast<double>(ids[k]);
@@ -803,8 +816,7 @@ void FixSPHDamage::write_data_section_keyword(int, FILE *fp)
                  "counts of converted and bred atoms (f_{}[3], f_{}[4], f_{}[5]), which start "
                  "from 0 after read_data{}",
                  style, id, id, id, id,
-                 breed ? "; bred nodes keep their IDs, and new ones are numbered from the "
-                         "largest ID then" : "");
+                 "");
   fmt::print(fp, "\n{}\n\n", id);
 }
 

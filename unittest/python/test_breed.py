@@ -211,3 +211,26 @@ def test_breed_errors(tmp_path):
 def test_breed_needs_ghost_masses(tmp_path):
     s = script(steps=10, rmass="fix rm all property/atom rmass")
     expect_error(s, str(tmp_path), r"ghost atoms have no per-atom mass", nprocs=2)
+
+
+def test_data_file_continues_the_breeding(tmp_path):
+    """write_data in the middle of the breaking, read_data in a fresh script:
+    the same atoms (new bred atoms get the IDs of the uninterrupted run) and
+    the same state to round-off."""
+    first = script(steps=150).replace(
+        "write_dump", 'write_data state.data\nprint "DT $(dt:%.17g)"\nrun 50\nwrite_dump')
+    whole = run_lammps(first, str(tmp_path / "whole"))
+    dt = [l.split()[1] for l in whole.output.splitlines() if l.startswith("DT ")][0]
+    box = BOX.format(nx=NX, rmass=GHOST_MASS, setmass="").split("lattice")[0]
+    region = ("region box block $(-0.5*v_L) $(0.5*v_L) 0 ${W} -0.5 0.5 units box\n"
+              "create_box 2 box\nmass * 1.0\n")
+    second = (box + region + STYLES.format(mode="breed", cracks="") + OUTPUT +
+              "read_data ../whole/state.data add append fix rm NULL rm fix sph NULL sph "
+              "fix flaws NULL flaws fix flaws NULL flaws_strains fix dmg NULL dmg\n"
+              f"timestep {dt}\n" + RUN.format(steps=50))
+    cont = run_lammps(second, str(tmp_path / "cont"))
+    a, b = final(whole), final(cont)
+    assert len(a["id"]) > NATOMS + 100
+    np.testing.assert_array_equal(a["id"], b["id"])
+    for col in ("x", "vx", "c_st[1]", "c_st[3]", "f_dmg[5]", "f_dmg[6]"):
+        np.testing.assert_allclose(a[col], b[col], rtol=1e-12, atol=0, err_msg=col)
