@@ -32,6 +32,7 @@
 #include "fix_sph_damage.h"
 
 #include "fix_sph_flaws.h"
+#include "sph_breeding.h"
 #include "sph_constitutive.h"
 #include "sph_restart_blob.h"
 #include "sphfailure_links.h"
@@ -62,10 +63,8 @@ static constexpr int kStateCols = 3;    // strain, largest strain, activated fla
 // its parent; 0: none), number of nodes the parent has bred
 static constexpr int kBreedCols = 3;
 static constexpr int kM0 = 3, kPartner = 4, kGeneration = 5;
-// what a parent passes to its bred node in a step: mass, momentum (3),
-// kinetic energy, internal energy, volume, force (3), rate of internal energy,
-// rate of volume
-static constexpr int kInflowCols = 12;
+// what a parent passes to its bred node in a step (sph_breeding.h)
+static constexpr int kInflowCols = SPHFailure::kParcelSize;
 // a parent passes mass once it owes more than this fraction of m0 (round-off
 // of (1 - D) m0 is far below it)
 static constexpr double kMinParcel = 1.0e-12;
@@ -433,27 +432,13 @@ void FixSPHDamage::end_of_step()
       npending++;    // bred at the next re-neighbouring (pre_exchange)
       continue;
     }
-    const double *v = atom->v[i];
-    double *in = inflow[j];
-    in[0] += dm;
-    for (int k = 0; k < 3; k++) in[1 + k] += dm * v[k];
-    in[4] += 0.5 * dm * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    in[5] += dm * core->energy[i];
-    in[6] += dm / core->rho[i];
-    // the parcel takes its share of the force of the last evaluation, which
-    // the next half kick applies: the parent keeps its acceleration and the
-    // total force stays zero (momentum conserved through the kick)
-    double *f = atom->f[i];
-    const double share = dm / rmass[i];
-    for (int k = 0; k < 3; k++) {
-      in[7 + k] += share * f[k];
-      f[k] -= share * f[k];
-    }
-    // and its share of the rates of the last evaluation, which the next
-    // step's predictor-corrector applies (energy exchanged pair by pair
-    // stays balanced)
-    in[10] += dm * core->denergy[i];
-    in[11] += dm * core->drho[i] / (core->rho[i] * core->rho[i]);
+    // the parcel: mass, momentum, energy, volume and its shares of the last
+    // force and rates (sph_breeding.h)
+    NodeBalance parent = balance_of(i);
+    Parcel parcel = parcel_from_array(inflow[j]);
+    emit_parcel(parent, dm, parcel);
+    parcel_to_array(parcel, inflow[j]);
+    for (int k = 0; k < 3; k++) atom->f[i][k] = parent.force[k];
     rmass[i] = target;
     passed += dm;
     ntransfer++;
@@ -490,32 +475,35 @@ void FixSPHDamage::end_of_step()
 void FixSPHDamage::receive_inflow()
 {
   const int nlocal = atom->nlocal;
-  double *rmass = atom->rmass;
-  double **v = atom->v;
   for (int j = 0; j < nlocal; j++) {
-    const double *in = inflow[j];
-    const double dm = in[0];
-    if (!(dm > 0.0)) continue;
-    const double m = rmass[j], mnew = m + dm;
-    double vnew[3], ke_before = in[4], ke_after = 0.0;
+    if (!(inflow[j][0] > 0.0)) continue;
+    NodeBalance node = balance_of(j);
+    absorb_parcel(node, parcel_from_array(inflow[j]));
+    atom->rmass[j] = node.mass;
     for (int k = 0; k < 3; k++) {
-      ke_before += 0.5 * m * v[j][k] * v[j][k];
-      vnew[k] = (m * v[j][k] + in[1 + k]) / mnew;
-      ke_after += 0.5 * mnew * vnew[k] * vnew[k];
+      atom->v[j][k] = node.v[k];
+      atom->f[j][k] = node.force[k];
     }
-    const double rho = core->rho[j];
-    const double volume = m / rho + in[6];
-    const double volume_rate = -m * core->drho[j] / (rho * rho) - in[11];
-    core->energy[j] = (m * core->energy[j] + in[5] + (ke_before - ke_after)) / mnew;
-    core->denergy[j] = (m * core->denergy[j] + in[10]) / mnew;
-    core->rho[j] = mnew / volume;
-    core->drho[j] = -core->rho[j] * core->rho[j] * volume_rate / mnew;
-    for (int k = 0; k < 3; k++) {
-      v[j][k] = vnew[k];
-      atom->f[j][k] += in[7 + k];
-    }
-    rmass[j] = mnew;
+    core->energy[j] = node.energy;
+    core->denergy[j] = node.energy_rate;
+    core->rho[j] = node.rho;
+    core->drho[j] = node.rho_rate;
   }
+}
+
+NodeBalance FixSPHDamage::balance_of(int i) const
+{
+  NodeBalance b;
+  b.mass = atom->rmass[i];
+  for (int k = 0; k < 3; k++) {
+    b.v[k] = atom->v[i][k];
+    b.force[k] = atom->f[i][k];
+  }
+  b.energy = core->energy[i];
+  b.rho = core->rho[i];
+  b.energy_rate = core->denergy[i];
+  b.rho_rate = core->drho[i];
+  return b;
 }
 
 int FixSPHDamage::pack_forward_comm(int n, int *list, double *buf, int, int *)

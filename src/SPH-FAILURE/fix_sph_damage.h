@@ -16,6 +16,7 @@ FixStyle(sph/damage,FixSPHDamage);
 
 #include "fix.h"
 
+#include "sph_breeding.h"
 #include "sph_damage.h"
 
 namespace SPHFailure {
@@ -91,6 +92,7 @@ class FixSPHDamage : public Fix {
   double mass_bred;      // mass passed to bred nodes so far
   void breed_twins();
   void receive_inflow();
+  SPHFailure::NodeBalance balance_of(int i) const;
   bool data_warned;    // the data file's lost global state was named
   // atoms whose state a data-file section gave: read_data resets the
   // attributes of the atoms it created (set_arrays) after reading all sections
