@@ -92,6 +92,15 @@ def final(run):
     return read_frame(f"{run.workdir}/final.dump")[1]
 
 
+def assert_same_continuation(a, b):
+    """A continued run (restart or data file) against the uninterrupted one:
+    the same atoms, bred ones included, and the same state to round-off."""
+    assert len(a["id"]) > NATOMS + 100
+    np.testing.assert_array_equal(a["id"], b["id"])
+    for col in ("x", "vx", "c_st[1]", "c_st[3]", "f_dmg[5]", "f_dmg[6]"):
+        np.testing.assert_allclose(a[col], b[col], rtol=1e-12, atol=0, err_msg=col)
+
+
 @pytest.fixture(scope="module")
 def breed_run(tmp_path_factory):
     return run_lammps(script(), str(tmp_path_factory.mktemp("breed")))
@@ -185,11 +194,7 @@ read_restart ../whole/rs.bin
 """.format(nx=NX, ghost=GHOST_MASS) + STYLES.format(mode="breed", cracks="") + OUTPUT + RUN.format(
         steps=150)
     cont = run_lammps(reread, str(tmp_path / "cont"))
-    a, b = final(whole), final(cont)
-    assert len(a["id"]) > NATOMS + 100
-    np.testing.assert_array_equal(a["id"], b["id"])
-    for col in ("x", "vx", "c_st[1]", "c_st[3]", "f_dmg[5]", "f_dmg[6]"):
-        np.testing.assert_allclose(a[col], b[col], rtol=1e-12, atol=0, err_msg=col)
+    assert_same_continuation(final(whole), final(cont))
 
 
 def test_breed_errors(tmp_path):
@@ -229,8 +234,4 @@ def test_data_file_continues_the_breeding(tmp_path):
               "fix flaws NULL flaws fix flaws NULL flaws_strains fix dmg NULL dmg\n"
               f"timestep {dt}\n" + RUN.format(steps=50))
     cont = run_lammps(second, str(tmp_path / "cont"))
-    a, b = final(whole), final(cont)
-    assert len(a["id"]) > NATOMS + 100
-    np.testing.assert_array_equal(a["id"], b["id"])
-    for col in ("x", "vx", "c_st[1]", "c_st[3]", "f_dmg[5]", "f_dmg[6]"):
-        np.testing.assert_allclose(a[col], b[col], rtol=1e-12, atol=0, err_msg=col)
+    assert_same_continuation(final(whole), final(cont))
