@@ -357,7 +357,7 @@ void FixSPHDamage::end_of_step()
       memory->destroy(inflow);
       memory->create(inflow, nmax_inflow, kInflowCols, "sph/damage:inflow");
     }
-    std::fill(&inflow[0][0], &inflow[0][0] + (size_t) nall * kInflowCols, 0.0);
+    if (nall > 0) std::fill(&inflow[0][0], &inflow[0][0] + (size_t) nall * kInflowCols, 0.0);
   }
 
   for (int i = 0; i < nlocal; i++) {
