@@ -322,19 +322,6 @@ void FixSPHDamage::setup_pre_force(int)
   const int *type = atom->type;
   for (int i = 0; i < nlocal; i++)
     if (damaged_type[type[i]]) core->damage[i] = 1.0;
-  if (!breed) return;
-  // the pair reads the masses of ghost atoms, which change with breeding: a
-  // per-atom mass without ghost communication leaves them unset
-  int bad = 0, bad_all = 0;
-  const int nall = nlocal + atom->nghost;
-  for (int i = nlocal; i < nall; i++)
-    if (!(atom->rmass[i] > 0.0)) bad = 1;
-  MPI_Allreduce(&bad, &bad_all, 1, MPI_INT, MPI_MAX, world);
-  if (bad_all)
-    error->all(FLERR,
-               "Fix {} mode breed: ghost atoms have no per-atom mass (use fix property/atom "
-               "rmass ghost yes)",
-               style);
 }
 
 /* ---------------------------------------------------------------------- */

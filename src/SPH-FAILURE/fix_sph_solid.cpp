@@ -725,6 +725,20 @@ void FixSPHSolid::plastic_update(int i, double dt)
 
 void FixSPHSolid::setup_pre_force(int vflag)
 {
+  // the pair reads the masses of ghost atoms: a per-atom mass that is not
+  // communicated to them (fix property/atom rmass without 'ghost yes')
+  // leaves them unset
+  if (atom->rmass) {
+    int bad = 0, bad_all = 0;
+    for (int i = atom->nlocal; i < atom->nlocal + atom->nghost; i++)
+      if (!(atom->rmass[i] > 0.0)) bad = 1;
+    MPI_Allreduce(&bad, &bad_all, 1, MPI_INT, MPI_MAX, world);
+    if (bad_all)
+      error->all(FLERR,
+                 "Fix {}: ghost atoms have no per-atom mass (use fix property/atom rmass ghost "
+                 "yes)",
+                 style);
+  }
   if (have_pred) {
     swap_predicted_state();
   } else {

@@ -213,9 +213,13 @@ def test_breed_errors(tmp_path):
                      r"mode breed")
 
 
-def test_breed_needs_ghost_masses(tmp_path):
-    s = script(steps=10, rmass="fix rm all property/atom rmass")
-    expect_error(s, str(tmp_path), r"ghost atoms have no per-atom mass", nprocs=2)
+@pytest.mark.parametrize("mode", ["breed", "convert"])
+def test_per_atom_masses_must_reach_the_ghosts(tmp_path, mode):
+    # without 'ghost yes' the pair would read unset masses of the ghosts (a
+    # 2-rank convert run gained 1.7 % of its energy in 40 steps)
+    s = script(mode=mode, steps=10, rmass="fix rm all property/atom rmass")
+    expect_error(s, str(tmp_path), r"Fix sph/solid: ghost atoms have no per-atom mass",
+                 nprocs=2)
 
 
 def test_data_file_continues_the_breeding(tmp_path):
