@@ -527,8 +527,9 @@ void FixSPHDamage::unpack_reverse_comm(int n, int *list, double *buf)
    the parent's rank (lammps_create_atoms at a position inside this rank's
    sub-domain), then put exactly on the parent, which it copies (the whole
    state of fix sph/solid, velocity, groups, image) except its type (the
-   damaged type), its mass (what the parent owes) and its damage (D = 1).  Its ID depends only on the parent's ID and
-   generation, so it is the same on any number of ranks.
+   damaged type), its mass (what the parent owes) and its damage (D = 1).
+   Its ID depends only on the parent's ID and generation, so it is the same
+   on any number of ranks.
 ------------------------------------------------------------------------- */
 
 void FixSPHDamage::pre_exchange()
