@@ -57,8 +57,10 @@ static inline double monaghan_viscosity(double alpha, double beta, double hij, d
                                         double rhoj)
 {
   if (vdotr >= 0.0) return 0.0;
-  const double mu = hij * vdotr / (rsq + kViscosityEps * hij * hij);
-  return (-alpha * 0.5 * (ci + cj) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
+  // mu = h v.x / den, Pi = (-alpha c mu + beta mu^2) / rho, with one division
+  const double den = rsq + kViscosityEps * hij * hij;
+  const double hv = hij * vdotr;
+  return 2.0 * hv * (-alpha * 0.5 * (ci + cj) * den + beta * hv) / (den * den * (rhoi + rhoj));
 }
 
 // an address inside this shared object, to find the folder it was installed in
@@ -69,8 +71,8 @@ static void plugin_location_anchor() {}
 PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), eta_max(0.0), state(nullptr), nmax_art(0), artstress(nullptr), spacing(nullptr),
     nmax_rk(0), rk_moments(nullptr), rk_corr(nullptr), rk_msize(0), rk_csize(0),
-    rk_volume(nullptr), rk_invmass(nullptr), rk_pair_kernel(nullptr), nmax_rk_pairs(0),
-    pair_comm(COMM_FRAGMENT)
+    rk_volume(nullptr), rk_invmass(nullptr), rk_pair_kernel(nullptr), rk_pair_j(nullptr),
+    rk_pair_first(nullptr), nmax_rk_pairs(0), nmax_rk_list(0), pair_comm(COMM_FRAGMENT)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -115,6 +117,8 @@ PairSPHSolid::~PairSPHSolid()
   memory->destroy(rk_volume);
   memory->destroy(rk_invmass);
   memory->destroy(rk_pair_kernel);
+  memory->destroy(rk_pair_j);
+  memory->destroy(rk_pair_first);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1020,7 +1024,14 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     if (npairs > nmax_rk_pairs) {
       nmax_rk_pairs = npairs + npairs / 8;
       memory->destroy(rk_pair_kernel);
+      memory->destroy(rk_pair_j);
       memory->create(rk_pair_kernel, 2 * nmax_rk_pairs, "pair:rk_pair_kernel");
+      memory->create(rk_pair_j, nmax_rk_pairs, "pair:rk_pair_j");
+    }
+    if (list->inum + 1 > nmax_rk_list) {
+      nmax_rk_list = list->inum + 1 + list->inum / 8;
+      memory->destroy(rk_pair_first);
+      memory->create(rk_pair_first, nmax_rk_list, "pair:rk_pair_first");
     }
   }
   double **x = atom->x;
@@ -1047,7 +1058,7 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
   const double *vol = rk_volume;
   for (int i = 0; i < nlocal; i++) {
     if (t2m[type[i]] < 0) continue;
-    Moments::add(rk_moments[i], vol[i], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0), origin);
+    Moments::add(rk_moments[i], vol[i], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0), 0.0);
   }
 
   const int inum = list->inum;
@@ -1055,21 +1066,21 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   double *pair_kernel = rk_pair_kernel;
+  int *pair_j = rk_pair_j;
+  bigint npair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    rk_pair_first[ii] = npair;
+    if (t2m[type[i]] < 0) continue;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    double *pk = pair_kernel;
-    pair_kernel += 2 * jnum;
-    if (t2m[type[i]] < 0) {
-      for (int jj = 0; jj < jnum; jj++) pk[2 * jj] = -1.0;
-      continue;
-    }
     const double *xi = x[i];
     const double hi = h[i];
     // the kernel of every pair first, in a loop without branches whose
     // iterations are independent: the square root, divisions and kernel
-    // polynomials of several pairs are then in flight at once
+    // polynomials of several pairs are then in flight at once.  Every pair is
+    // written at the next free slot, which only the interacting ones keep.
+    const bigint first = npair;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double rsq = 0.0;
@@ -1083,50 +1094,45 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
       const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
       const double norm = sigma_d * hpow(invh);
       const bool inside = rsq < eta2 * hij * hij && t2m[type[j]] >= 0;
-      pk[2 * jj] = inside ? norm * shape.f(r * invh) : -1.0;
-      pk[2 * jj + 1] = norm * invh * shape.df(r * invh) * inv_r;
+      pair_j[npair] = j;
+      pair_kernel[2 * npair] = norm * shape.f(r * invh);
+      pair_kernel[2 * npair + 1] = norm * invh * shape.df(r * invh) * inv_r;
+      npair += inside ? 1 : 0;
     }
     const double Vi = vol[i];
     double *mi = rk_moments[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const double W = pk[2 * jj];
-      if (W < 0.0) continue;
-      const int j = jlist[jj] & NEIGHMASK;
+    for (bigint k = first; k < npair; k++) {
+      const int j = pair_j[k];
       // atoms of different fragments meet only in contact, outside the moments
       if (frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) continue;
       if (crack_active && crack_cut(i, j, x[i], x[j])) continue;
-      double d[3], g[3];
-      for (int a = 0; a < DIM; a++) {
-        d[a] = xi[a] - x[j][a];
-        g[a] = pk[2 * jj + 1] * d[a];
-      }
-      Moments::add_pair(mi, (NEWTON || j < nlocal) ? rk_moments[j] : nullptr, vol[j], Vi, d, W, g);
+      double d[3];
+      for (int a = 0; a < DIM; a++) d[a] = xi[a] - x[j][a];
+      Moments::add_pair(mi, (NEWTON || j < nlocal) ? rk_moments[j] : nullptr, vol[j], Vi, d,
+                        pair_kernel[2 * k], pair_kernel[2 * k + 1]);
     }
   }
+  rk_pair_first[inum] = npair;
   if (NEWTON) {
     pair_comm = COMM_RK_MOMENTS;
     comm->reverse_comm(this, rk_msize);
   }
   for (int i = 0; i < nlocal; i++) {
     if (t2m[type[i]] < 0) continue;
-    RKCorrection<DIM>::from_moments(rk_moments[i], rk_corr[i]);
+    double c[RKCorrection<DIM>::kSize];
+    RKCorrection<DIM>::from_moments(rk_moments[i], c);
+    RKPairForm<DIM>::from_correction(c, rk_corr[i]);
   }
   pair_comm = COMM_RK_CORRECTION;
   comm->forward_comm(this, rk_csize);
   pair_comm = COMM_FRAGMENT;
 }
 
-// van Leer limiter of the midpoint reconstruction
-static inline double van_leer(double x)
-{
-  return x > 0.0 ? 4.0 * x / ((1.0 + x) * (1.0 + x)) : 0.0;
-}
-
 template <class Shape, int NEWTON, int TENSILE, int DIM>
 void PairSPHSolid::eval_crk(const Shape &shape)
 {
   static constexpr int kSym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
-  using Corr = RKCorrection<DIM>;
+  using PairForm = RKPairForm<DIM>;
   double **x = atom->x;
   double **f = atom->f;
   const int *type = atom->type;
@@ -1153,17 +1159,12 @@ void PairSPHSolid::eval_crk(const Shape &shape)
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
 
   const double *vol = rk_volume, *invmass = rk_invmass;
   const double *pair_kernel = rk_pair_kernel;
+  const int *pair_j = rk_pair_j;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const double *pk = pair_kernel;
-    pair_kernel += 2 * jnum;
     if (t2m[type[i]] < 0) continue;
     const double rhoi = rho[i], Vi = vol[i], inv_mi = invmass[i], ci = cs[i], hi = h[i];
     const double *xi = x[i];
@@ -1174,11 +1175,10 @@ void PairSPHSolid::eval_crk(const Shape &shape)
     double Li[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double dei = 0.0, divi_contact = 0.0;
 
-    for (int jj = 0; jj < jnum; jj++) {
-      // W < 0: a NULL type or outside the support (moments pass)
-      const double W = pk[2 * jj], gw = pk[2 * jj + 1];
-      if (W < 0.0) continue;
-      const int j = jlist[jj] & NEIGHMASK;
+    for (bigint k = rk_pair_first[ii]; k < rk_pair_first[ii + 1]; k++) {
+      // the interacting pairs of the moments pass
+      const double W = pair_kernel[2 * k], gw = pair_kernel[2 * k + 1];
+      const int j = pair_j[k];
       double d[3] = {0.0, 0.0, 0.0}, dv[3] = {0.0, 0.0, 0.0};
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) {
@@ -1220,13 +1220,10 @@ void PairSPHSolid::eval_crk(const Shape &shape)
           if (rate > 0.0 || pres[j] > 0.0) drho_acc[j] += Vi * rhoj * rate;
         }
       } else {
-        double gi[3], gj[3], dn[3], gn[3];
-        for (int a = 0; a < DIM; a++) {
-          dn[a] = -d[a];
-          gn[a] = -g[a];
-        }
-        Corr::kernel(corri, d, W, g, gi);          // grad_i W^R_ij
-        Corr::kernel(rk_corr[j], dn, W, gn, gj);    // grad_j W^R_ji
+        double gi[3], gj[3], dn[3];
+        for (int a = 0; a < DIM; a++) dn[a] = -d[a];
+        PairForm::gradient(corri, d, W, gw, gi);          // grad_i W^R_ij
+        PairForm::gradient(rk_corr[j], dn, W, gw, gj);    // grad_j W^R_ji
         for (int a = 0; a < DIM; a++) G[a] = gi[a] - gj[a];
 
         // viscous pressure, with the velocities reconstructed to the midpoint
@@ -1244,11 +1241,13 @@ void PairSPHSolid::eval_crk(const Shape &shape)
             gradj += Lxj[a] * 0.5 * d[a];
           }
           // van Leer limiter of min(g_i/g_j, g_j/g_i): 0 for opposite signs,
-          // else of the smaller magnitude over the larger (one division)
+          // else 4 r / (1 + r)^2 of r = g_i / g_j, which is 4 g_i g_j / (g_i + g_j)^2,
+          // the same for r and 1/r (one division)
           double phi = 0.0;
-          if (gradi * gradj > 0.0) {
-            const double ai = std::fabs(gradi), aj = std::fabs(gradj);
-            phi = van_leer(MIN(ai, aj) / MAX(ai, aj));
+          const double gigj = gradi * gradj;
+          if (gigj > 0.0) {
+            const double gsum = gradi + gradj;
+            phi = 4.0 * gigj / (gsum * gsum);
           }
           // points closer than their spacing get the full viscosity back,
           // smoothly (a rational form of exp(-s^2), s = (spc - r) / (0.2 spc))
@@ -1356,7 +1355,8 @@ double PairSPHSolid::memory_usage()
 {
   return Pair::memory_usage() + (double) nmax_art * 7 * sizeof(double) +
       (double) nmax_rk * (rk_msize + rk_csize + 2) * sizeof(double) +
-      (double) nmax_rk_pairs * 2 * sizeof(double);
+      (double) nmax_rk_pairs * (2 * sizeof(double) + sizeof(int)) +
+      (double) nmax_rk_list * sizeof(bigint);
 }
 
 void *PairSPHSolid::extract(const char *name, int &dim)

@@ -113,17 +113,24 @@ class PairSPHSolid : public Pair {
   void refresh_fragments();
 
   // CRKSPH: kernel moments (summed, then reverse-communicated) and the
-  // linear corrections of local and ghost atoms (forward-communicated)
+  // linear corrections of local and ghost atoms in the pair-loop form
+  // RKPairForm (forward-communicated)
   int nmax_rk;
   double **rk_moments, **rk_corr;
   int rk_msize, rk_csize;    // values per atom for the run's dimension
-  // volume m/rho and 1/m of local and ghost atoms, and the kernel W_ij and
-  // (dW/dr)/r of every listed pair (W < 0: no interaction), from the moments
-  // pass for the force pass of the same step: no division, square root or
-  // kernel evaluation is done twice per pair
+  // volume m/rho and 1/m of local and ghost atoms, and the pairs that
+  // interact (inside the kernel support, no NULL type), compacted out of the
+  // neighbour list by the moments pass for the force pass of the same step:
+  // neighbour index j, W_ij and (dW/dr)/r, the pairs of list entry ii at
+  // [rk_pair_first[ii], rk_pair_first[ii + 1]).  No division, square root or
+  // kernel evaluation is done twice per pair, and neither pass branches on
+  // the skin pairs
   double *rk_volume, *rk_invmass;
   double *rk_pair_kernel;
+  int *rk_pair_j;
+  bigint *rk_pair_first;
   bigint nmax_rk_pairs;
+  int nmax_rk_list;
   enum PairComm { COMM_FRAGMENT, COMM_RK_CORRECTION, COMM_RK_MOMENTS };
   int pair_comm;
   template <class Shape, int NEWTON, int DIM> void rk_corrections(const Shape &shape);

@@ -51,7 +51,7 @@ template <int D> bool RKCorrection<D>::from_moments(const double *m, double *c)
   tensor::Mat3 inv3;
   if (!(w > 0.0) || !tensor::correction_inverse(m2, D, inv3)) {
     c[kA] = A0;
-    for (int g = 0; g < D; g++) c[kGA + g] = -A0 * A0 * m[M::kDM0 + g];
+    for (int g = 0; g < D; g++) c[kGA + g] = -A0 * A0 * m[M::kG0 + g];
     return false;
   }
   const Eigen::Matrix<double, D, D> inv = inv3.template topLeftCorner<D, D>();
@@ -62,14 +62,16 @@ template <int D> bool RKCorrection<D>::from_moments(const double *m, double *c)
   for (int g = 0; g < D; g++) {
     Eigen::Matrix<double, D, D> dM2;
     Vec dm1;
+    double dm1s[D], dm2s[RKLayout<D>::kSym];
+    M::gradients(m, g, dm1s, dm2s);
     for (int a = 0; a < D; a++) {
-      dm1[a] = m[M::kDM1 + a * D + g];
-      for (int b = 0; b < D; b++) dM2(a, b) = m[M::kDM2 + RKLayout<D>::sym(a, b) * D + g];
+      dm1[a] = dm1s[a];
+      for (int b = 0; b < D; b++) dM2(a, b) = dm2s[RKLayout<D>::sym(a, b)];
     }
     const Vec dB = -inv * (dm1 + dM2 * B);
     for (int a = 0; a < D; a++) c[kGB + a * D + g] = w * dB[a];
-    const double dA = -A * A * (m[M::kDM0 + g] + dB.dot(m1) + B.dot(dm1));
-    c[kGA + g] = w * dA - (1.0 - w) * A0 * A0 * m[M::kDM0 + g];
+    const double dA = -A * A * (m[M::kG0 + g] + dB.dot(m1) + B.dot(dm1));
+    c[kGA + g] = w * dA - (1.0 - w) * A0 * A0 * m[M::kG0 + g];
   }
   return w >= 1.0;
 }

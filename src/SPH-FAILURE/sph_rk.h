@@ -21,7 +21,7 @@
    x = x_i, with every node fixed (also node i: its term x - x_i has the
    gradient delta_ag), at fixed h.
 
-   Storage: the moments of a node are RKMoments<D>::kSize doubles, its
+   Storage: the moment sums of a node are RKMoments<D>::kSize doubles, its
    corrections RKCorrection<D>::kSize doubles (A, B, grad A, grad B), so that
    they live in per-atom arrays and travel in LAMMPS communication buffers.
    No LAMMPS dependency.
@@ -47,51 +47,98 @@ template <int D> struct RKLayout {
   }
 };
 
-// moments of one node: m0, m1[D], m2[sym], and their gradients with respect
-// to x_i: dm0[D], dm1[D][D] (component a, direction g), dm2[sym][D]
+// moments of one node and what their gradients with respect to x_i are made
+// of.  The kernel gradient is radial, d W_ij / d x_i = gw x_ij, so
+//   d_g m0       = G0_g,
+//   d_g m1_a     = delta_ag m0 + G1_ag,
+//   d_g m2_ab    = delta_ag m1_b + delta_bg m1_a + G2_abg,
+// with G0 = sum V gw x, G1 = sum V gw x x (symmetric) and G2 = sum V gw x x x
+// (fully symmetric): 15 sums in 2-D and 29 in 3-D instead of the 18 and 40
+// of the gradients themselves.  Even blocks (m0, m2, G1) come first, odd
+// ones (m1, G0, G2) after them, so that the other node of a pair adds or
+// subtracts each half in one loop.
 template <int D> struct RKMoments {
   static constexpr int kSym = RKLayout<D>::kSym;
-  static constexpr int kM0 = 0, kM1 = 1, kM2 = kM1 + D, kDM0 = kM2 + kSym, kDM1 = kDM0 + D,
-                       kDM2 = kDM1 + D * D;
-  static constexpr int kSize = kDM2 + kSym * D;
+  static constexpr int kSym3 = D * (D + 1) * (D + 2) / 6;    // components of G2
+  static constexpr int kM0 = 0, kM2 = 1, kG1 = kM2 + kSym, kM1 = kG1 + kSym, kG0 = kM1 + D,
+                       kG2 = kG0 + D;
+  static constexpr int kEven = kM1;    // the even blocks are [0, kEven)
+  static constexpr int kSize = kG2 + kSym3;
 
-  // the contribution of neighbour j (or i itself, with x = 0, gradW = 0):
-  // weight V = V_j, x = x_i - x_j, W = W_ij, gradW = d W_ij / d x_i
-  static void add(double *m, double V, const double *x, double W, const double *gradW)
+  // index of the fully symmetric component (a, b, c) of G2, a <= b <= c
+  static constexpr int sym3(int a, int b, int c)
   {
-    add_pair(m, nullptr, V, 0.0, x, W, gradW);
+    // 2-D: 000 001 011 111; 3-D: 000 001 002 011 012 022 111 112 122 222
+    return D == 2 ? a + b + c
+                  : (a == 0 ? (b == 0 ? c : (b == 1 ? 2 + c : 5)) : (a == 1 ? 5 + b + c - 1 : 9));
   }
 
-  // both sides of a pair at once: node i gets V_j with (x, gradW), node j
-  // V_i with (-x, -gradW); m0, m2 and dm1 are even in x, m1, dm0 and dm2
-  // odd, so the products are formed once (mj may be nullptr)
-  static inline void add_pair(double *mi, double *mj, double Vj, double Vi, const double *x,
-                              double W, const double *g)
+  // the contribution of neighbour j (or i itself, with x = 0, gw = 0):
+  // weight V = V_j, x = x_i - x_j, W = W_ij, d W_ij / d x_i = gw x
+  static void add(double *m, double V, const double *x, double W, double gw)
   {
+    add_pair(m, nullptr, V, 0.0, x, W, gw);
+  }
+
+  // both sides of a pair at once: node i gets V_j with x, node j V_i with -x
+  // (mj may be nullptr)
+  static inline void add_pair(double *mi, double *mj, double Vj, double Vi, const double *x,
+                              double W, double gw)
+  {
+    static_assert(D == 2 || D == 3, "2-D or 3-D");
+    // straight-line products (the index functions above stay out of the loop)
     double t[kSize];
+    double p2[kSym], p3[kSym3];
+    if constexpr (D == 3) {
+      p2[0] = x[0] * x[0], p2[1] = x[0] * x[1], p2[2] = x[0] * x[2];
+      p2[3] = x[1] * x[1], p2[4] = x[1] * x[2], p2[5] = x[2] * x[2];
+      p3[0] = p2[0] * x[0], p3[1] = p2[0] * x[1], p3[2] = p2[0] * x[2], p3[3] = p2[1] * x[1];
+      p3[4] = p2[1] * x[2], p3[5] = p2[2] * x[2], p3[6] = p2[3] * x[1], p3[7] = p2[3] * x[2];
+      p3[8] = p2[4] * x[2], p3[9] = p2[5] * x[2];
+    } else {
+      p2[0] = x[0] * x[0], p2[1] = x[0] * x[1], p2[2] = x[1] * x[1];
+      p3[0] = p2[0] * x[0], p3[1] = p2[0] * x[1], p3[2] = p2[1] * x[1], p3[3] = p2[2] * x[1];
+    }
     t[kM0] = W;
+    for (int k = 0; k < kSym; k++) {
+      t[kM2 + k] = W * p2[k];
+      t[kG1 + k] = gw * p2[k];
+    }
     for (int a = 0; a < D; a++) {
       t[kM1 + a] = W * x[a];
-      t[kDM0 + a] = g[a];
-      for (int b = a; b < D; b++) t[kM2 + RKLayout<D>::sym(a, b)] = W * x[a] * x[b];
-      for (int q = 0; q < D; q++) t[kDM1 + a * D + q] = (a == q ? W : 0.0) + x[a] * g[q];
+      t[kG0 + a] = gw * x[a];
+    }
+    for (int k = 0; k < kSym3; k++) t[kG2 + k] = gw * p3[k];
+    for (int k = 0; k < kSize; k++) mi[k] += Vj * t[k];
+    if (!mj) return;
+    for (int k = 0; k < kEven; k++) mj[k] += Vi * t[k];
+    for (int k = kEven; k < kSize; k++) mj[k] -= Vi * t[k];
+  }
+
+  // d_g m1_a and d_g m2_ab (dm2 indexed by RKLayout::sym) from the sums
+  static void gradients(const double *m, int g, double *dm1, double *dm2)
+  {
+    for (int a = 0; a < D; a++) {
+      const int lo = a < g ? a : g, hi = a < g ? g : a;
+      dm1[a] = (a == g ? m[kM0] : 0.0) + m[kG1 + RKLayout<D>::sym(lo, hi)];
     }
     for (int a = 0; a < D; a++)
       for (int b = a; b < D; b++) {
-        const double xab = x[a] * x[b];
-        double *dm = t + kDM2 + RKLayout<D>::sym(a, b) * D;
-        for (int q = 0; q < D; q++)
-          dm[q] = (a == q ? x[b] * W : 0.0) + (b == q ? x[a] * W : 0.0) + xab * g[q];
+        // sort (a, b, g)
+        int s0 = a, s1 = b, s2 = g;
+        if (s2 < s1) {
+          const int t = s1;
+          s1 = s2;
+          s2 = t;
+        }
+        if (s1 < s0) {
+          const int t = s0;
+          s0 = s1;
+          s1 = t;
+        }
+        dm2[RKLayout<D>::sym(a, b)] = (a == g ? m[kM1 + b] : 0.0) + (b == g ? m[kM1 + a] : 0.0) +
+            m[kG2 + sym3(s0, s1, s2)];
       }
-    for (int k = 0; k < kSize; k++) mi[k] += Vj * t[k];
-    if (!mj) return;
-    // parity of each block: +m0 -m1 +m2 -dm0 +dm1 -dm2
-    for (int k = kM0; k < kM1; k++) mj[k] += Vi * t[k];
-    for (int k = kM1; k < kM2; k++) mj[k] -= Vi * t[k];
-    for (int k = kM2; k < kDM0; k++) mj[k] += Vi * t[k];
-    for (int k = kDM0; k < kDM1; k++) mj[k] -= Vi * t[k];
-    for (int k = kDM1; k < kDM2; k++) mj[k] += Vi * t[k];
-    for (int k = kDM2; k < kSize; k++) mj[k] -= Vi * t[k];
   }
 };
 
@@ -119,6 +166,44 @@ template <int D> struct RKCorrection {
       gradWR[g] = (c[kGA + g] * f + A * (dBx + c[kB + g])) * W + A * f * gradW[g];
     }
     return A * f * W;
+  }
+};
+
+// the corrections of node i rearranged for the pair loop, where only the
+// gradient of W^R_ij is needed and the kernel gradient is radial (gw x):
+//   d_g W^R_ij = W (c0_g + sum_a M_ga x_a) + gw (A + (A B) . x) x_g,
+//   c0_g = d_g A + A B_g,   M_ga = d_g A B_a + A d_g B_a,
+// the same expression as RKCorrection::kernel multiplied out, with fewer
+// operations per pair: A, A B[D], c0[D], M[D][D] (as many values)
+template <int D> struct RKPairForm {
+  static constexpr int kA = 0, kAB = 1, kC0 = 1 + D, kM = 1 + 2 * D;
+  static constexpr int kSize = 1 + 2 * D + D * D;
+  static_assert(kSize == RKCorrection<D>::kSize, "same storage as the corrections");
+
+  static void from_correction(const double *c, double *p)
+  {
+    using C = RKCorrection<D>;
+    const double A = c[C::kA];
+    p[kA] = A;
+    for (int a = 0; a < D; a++) p[kAB + a] = A * c[C::kB + a];
+    for (int g = 0; g < D; g++) {
+      p[kC0 + g] = c[C::kGA + g] + A * c[C::kB + g];
+      for (int a = 0; a < D; a++)
+        p[kM + g * D + a] = c[C::kGA + g] * c[C::kB + a] + A * c[C::kGB + a * D + g];
+    }
+  }
+
+  // d W^R_ij / d x_i for x = x_i - x_j, W = W_ij, d W_ij / d x_i = gw x
+  static inline void gradient(const double *p, const double *x, double W, double gw, double *grad)
+  {
+    double s = p[kA];
+    for (int a = 0; a < D; a++) s += p[kAB + a] * x[a];
+    s *= gw;
+    for (int g = 0; g < D; g++) {
+      double t = p[kC0 + g];
+      for (int a = 0; a < D; a++) t += p[kM + g * D + a] * x[a];
+      grad[g] = W * t + s * x[g];
+    }
   }
 };
 

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <array>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 using namespace SPHFailure;
@@ -70,9 +71,7 @@ void moments(const Cloud<D> &c, const Kernel &k, int i, const double *dx, double
     const double r = std::sqrt(r2);
     if (r >= k.support(c.h)) continue;
     const double W = k.value(r, c.h);
-    double g[D];
-    for (int a = 0; a < D; a++) g[a] = r > 0.0 ? k.gradient(r, c.h) * x[a] / r : 0.0;
-    RKMoments<D>::add(m, c.V[j], x, W, g);
+    RKMoments<D>::add(m, c.V[j], x, W, r > 0.0 ? k.gradient(r, c.h) / r : 0.0);
   }
 }
 
@@ -199,10 +198,10 @@ TEST(RKCorrection, SingularMomentsFallBack)
 {
   // neighbours on a line: m2 is singular in 2-D; the plain normalised kernel
   double m[RKMoments<2>::kSize] = {};
-  const double x1[2] = {1.0, 0.0}, x2[2] = {-1.0, 0.0}, g[2] = {0.0, 0.0}, o[2] = {0.0, 0.0};
-  RKMoments<2>::add(m, 1.0, o, 0.5, g);
-  RKMoments<2>::add(m, 1.0, x1, 0.2, g);
-  RKMoments<2>::add(m, 1.0, x2, 0.2, g);
+  const double x1[2] = {1.0, 0.0}, x2[2] = {-1.0, 0.0}, o[2] = {0.0, 0.0};
+  RKMoments<2>::add(m, 1.0, o, 0.5, 0.0);
+  RKMoments<2>::add(m, 1.0, x1, 0.2, 0.0);
+  RKMoments<2>::add(m, 1.0, x2, 0.2, 0.0);
   double corr[RKCorrection<2>::kSize];
   EXPECT_FALSE(RKCorrection<2>::from_moments(m, corr));
   EXPECT_NEAR(corr[0], 1.0 / 0.9, 1e-14);
@@ -217,14 +216,14 @@ TEST(RKCorrection, NearlyCollinearNeighboursFallBackSmoothly)
   // is the zeroth-order one, and in between a blend of the two (no jump)
   auto corrections = [](double d, double wd, double *corr) {
     double m[RKMoments<2>::kSize] = {};
-    const double o[2] = {0.0, 0.0}, g[2] = {0.0, 0.0};
-    RKMoments<2>::add(m, 1.0, o, 0.5, g);
+    const double o[2] = {0.0, 0.0};
+    RKMoments<2>::add(m, 1.0, o, 0.5, 0.0);
     for (double y : {-2.0, -1.0, 1.0, 2.0}) {
       const double x[2] = {0.0, y};
-      RKMoments<2>::add(m, 1.0, x, 0.1, g);
+      RKMoments<2>::add(m, 1.0, x, 0.1, 0.0);
     }
     const double x[2] = {d, 0.0};
-    RKMoments<2>::add(m, 1.0, x, wd, g);
+    RKMoments<2>::add(m, 1.0, x, wd, 0.0);
     return RKCorrection<2>::from_moments(m, corr);
   };
   double lin[RKCorrection<2>::kSize], zero[RKCorrection<2>::kSize], mid[RKCorrection<2>::kSize];
@@ -247,4 +246,32 @@ TEST(RKCorrection, NearlyCollinearNeighboursFallBackSmoothly)
   const double w = (0.05 - 0.01) / 0.09;
   EXPECT_NEAR(mid[1], w * full[1], 1e-12);
   EXPECT_NEAR(mid[0], w * full[0] + (1 - w) / 0.95, 1e-12);
+}
+
+TEST(RKPairForm, GradientEqualsTheCorrectedKernelGradient)
+{
+  // the multiplied-out form of the pair loop against RKCorrection::kernel
+  // for random corrections and separations
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto check = [&](auto dim) {
+    constexpr int D = decltype(dim)::value;
+    for (int trial = 0; trial < 50; trial++) {
+      double c[RKCorrection<D>::kSize], p[RKPairForm<D>::kSize];
+      for (double &v : c) v = u(rng);
+      c[RKCorrection<D>::kA] = 1.0 + 0.5 * u(rng);
+      RKPairForm<D>::from_correction(c, p);
+      double x[D], g[D], ref[D], got[D];
+      const double W = 0.5 + 0.5 * u(rng), gw = u(rng);
+      for (int a = 0; a < D; a++) {
+        x[a] = u(rng);
+        g[a] = gw * x[a];
+      }
+      RKCorrection<D>::kernel(c, x, W, g, ref);
+      RKPairForm<D>::gradient(p, x, W, gw, got);
+      for (int a = 0; a < D; a++) EXPECT_NEAR(got[a], ref[a], 1e-14 * (1.0 + std::fabs(ref[a])));
+    }
+  };
+  check(std::integral_constant<int, 2>());
+  check(std::integral_constant<int, 3>());
 }
