@@ -143,7 +143,7 @@ double ComputeSPHPropertyAtom::value(int quantity, int i) const
     case DAMAGE:
       return state->damage[i];
     case FRAGMENT:
-      return state->fragment[i];
+      return state->fragment ? state->fragment[i] : 0.0;    // allocated only with separate
     case TEMPERATURE:
       return mat ? mat->temperature(state->energy[i]) : 0.0;
     case SHEAR:

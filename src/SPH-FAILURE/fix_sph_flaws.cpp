@@ -36,7 +36,7 @@ using namespace SPHFailure;
 
 FixSPHFlaws::FixSPHFlaws(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), seed(0), thickness(1.0), k_override(0.0), m_override(0.0), nbins(40),
-    seeded(0), capacity(0), nflaws(nullptr), flaws(nullptr), peratom(nullptr), nmax_old(0),
+    seeded(0), capacity(0), nflaws(nullptr), flaw_first(nullptr), pool_live_estimate(0), peratom(nullptr), nmax_old(0),
     data_strains(0), data_strains_read(0), data_warned(false)
 {
   restart_peratom = 1;
@@ -102,7 +102,7 @@ FixSPHFlaws::~FixSPHFlaws()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(nflaws);
-  memory->destroy(flaws);
+  memory->destroy(flaw_first);
   memory->destroy(peratom);
 }
 
@@ -218,11 +218,16 @@ void FixSPHFlaws::seed_all()
   for (int c : local_count) maxc = std::max(maxc, c);
   MPI_Allreduce(&maxc, &maxc_all, 1, MPI_INT, MPI_MAX, world);
   resize_capacity(maxc_all);
+  pool.clear();
+  bigint total = 0;
+  for (int i = 0; i < nlocal; i++) total += local_count[i];
+  pool.reserve(total);
   for (int i = 0; i < nlocal; i++) {
-    nflaws[i] = local_count[i];
-    for (int c = 0; c < local_count[i]; c++) flaws[i][c] = local_strains[i][c];
+    double *dst = append_flaws(i, local_count[i]);
+    for (int c = 0; c < local_count[i]; c++) dst[c] = local_strains[i][c];
     update_peratom(i);
   }
+  pool_live_estimate = static_cast<bigint>(pool.size());
   build_distribution(kv_all, m_all);
   seeded = 1;
 }
@@ -238,8 +243,8 @@ void FixSPHFlaws::build_distribution(const std::vector<double> &kv, const std::v
   double lo = 1.0e300, hi = 0.0;
   for (int i = 0; i < nlocal; i++)
     for (int c = 0; c < count(i); c++) {
-      lo = std::min(lo, flaws[i][c]);
-      hi = std::max(hi, flaws[i][c]);
+      lo = std::min(lo, strains(i)[c]);
+      hi = std::max(hi, strains(i)[c]);
     }
   double lo_all, hi_all;
   MPI_Allreduce(&lo, &lo_all, 1, MPI_DOUBLE, MPI_MIN, world);
@@ -253,7 +258,8 @@ void FixSPHFlaws::build_distribution(const std::vector<double> &kv, const std::v
   for (int i = 0; i < nlocal; i++)
     for (int c = 0; c < count(i); c++) {
       // flaws up to and including grid point b
-      const auto it = std::lower_bound(dist_eps.begin(), dist_eps.end(), flaws[i][c] * (1 - 1e-12));
+      const auto it =
+          std::lower_bound(dist_eps.begin(), dist_eps.end(), strains(i)[c] * (1 - 1e-12));
       if (it != dist_eps.end()) local[it - dist_eps.begin()] += 1.0;
     }
   MPI_Allreduce(local.data(), dist_seeded.data(), nbins, MPI_DOUBLE, MPI_SUM, world);
@@ -274,43 +280,64 @@ double FixSPHFlaws::compute_array(int row, int col)
 
 void FixSPHFlaws::resize_capacity(int cap)
 {
-  cap = std::max(cap, 1);
-  if (cap == capacity) return;
-  // keep existing flaws (capacity only grows after seeding)
-  double **grown = nullptr;
-  memory->create(grown, atom->nmax, cap, "sph/flaws:flaws");
-  for (int i = 0; i < atom->nmax; i++)
-    for (int c = 0; c < cap; c++)
-      grown[i][c] = (flaws && c < capacity && i < nmax_old) ? flaws[i][c] : 0.0;
-  memory->destroy(flaws);
-  flaws = grown;
-  capacity = cap;
+  capacity = std::max({cap, capacity, 1});
   maxexchange = capacity + 1;
+}
+
+double *FixSPHFlaws::append_flaws(int i, int n)
+{
+  nflaws[i] = n;
+  flaw_first[i] = static_cast<bigint>(pool.size());
+  // grow by a quarter, not by the doubling of std::vector
+  if (pool.size() + n > pool.capacity()) pool.reserve(pool.size() + n + pool.size() / 4);
+  pool.resize(pool.size() + n, 0.0);
+  return pool.data() + flaw_first[i];
+}
+
+void FixSPHFlaws::maybe_compact(int nvalid)
+{
+  if (static_cast<bigint>(pool.size()) < pool_live_estimate + pool_live_estimate / 4 + 1024) return;
+  bigint live = 0;
+  for (int i = 0; i < nvalid; i++) live += count(i);
+  if (static_cast<bigint>(pool.size()) >= live + live / 4 + 1024) {
+    std::vector<double> packed;
+    packed.reserve(live + live / 4);
+    for (int i = 0; i < nvalid; i++) {
+      const double *src = strains(i);
+      const bigint first = static_cast<bigint>(packed.size());
+      packed.insert(packed.end(), src, src + count(i));
+      flaw_first[i] = first;
+    }
+    pool.swap(packed);
+  }
+  pool_live_estimate = live;
 }
 
 void FixSPHFlaws::update_peratom(int i)
 {
   peratom[i][0] = nflaws[i];
-  peratom[i][1] = (nflaws[i] > 0) ? flaws[i][0] : 0.0;
+  peratom[i][1] = (nflaws[i] > 0) ? strains(i)[0] : 0.0;
 }
 
 void FixSPHFlaws::grow_arrays(int nmax)
 {
   memory->grow(nflaws, nmax, "sph/flaws:nflaws");
+  memory->grow(flaw_first, nmax, "sph/flaws:flaw_first");
   memory->grow(peratom, nmax, 2, "sph/flaws:peratom");
-  if (capacity > 0) memory->grow(flaws, nmax, capacity, "sph/flaws:flaws");
   for (int i = nmax_old; i < nmax; i++) {
     nflaws[i] = 0.0;
+    flaw_first[i] = 0;
     peratom[i][0] = peratom[i][1] = 0.0;
   }
   array_atom = peratom;
   nmax_old = nmax;
 }
 
+// the slot j takes atom i (whose slot is then reused): its range goes with it
 void FixSPHFlaws::copy_arrays(int i, int j, int)
 {
   nflaws[j] = nflaws[i];
-  for (int c = 0; c < count(i); c++) flaws[j][c] = flaws[i][c];
+  flaw_first[j] = flaw_first[i];
   update_peratom(j);
 }
 
@@ -318,6 +345,7 @@ void FixSPHFlaws::set_arrays(int i)
 {
   if (keep_data_state(i)) return;
   nflaws[i] = 0.0;
+  flaw_first[i] = 0;
   update_peratom(i);
 }
 
@@ -331,7 +359,8 @@ bool FixSPHFlaws::keep_data_state(int i)
 int FixSPHFlaws::pack_exchange(int i, double *buf)
 {
   buf[0] = nflaws[i];
-  for (int c = 0; c < count(i); c++) buf[1 + c] = flaws[i][c];
+  const double *src = strains(i);
+  for (int c = 0; c < count(i); c++) buf[1 + c] = src[c];
   return count(i) + 1;
 }
 
@@ -339,9 +368,11 @@ int FixSPHFlaws::unpack_exchange(int nlocal, double *buf)
 {
   const int n = static_cast<int>(buf[0]);
   if (n > capacity) resize_capacity(n);
-  nflaws[nlocal] = n;
-  for (int c = 0; c < n; c++) flaws[nlocal][c] = buf[1 + c];
+  double *dst = append_flaws(nlocal, n);
+  for (int c = 0; c < n; c++) dst[c] = buf[1 + c];
   update_peratom(nlocal);
+  // atoms [0, nlocal] are live now (nlocal is incremented after this call)
+  maybe_compact(nlocal + 1);
   return n + 1;
 }
 
@@ -349,7 +380,8 @@ int FixSPHFlaws::pack_restart(int i, double *buf)
 {
   buf[0] = count(i) + 2;
   buf[1] = nflaws[i];
-  for (int c = 0; c < count(i); c++) buf[2 + c] = flaws[i][c];
+  const double *src = strains(i);
+  for (int c = 0; c < count(i); c++) buf[2 + c] = src[c];
   return count(i) + 2;
 }
 
@@ -366,8 +398,8 @@ void FixSPHFlaws::unpack_restart(int nlocal, int nth)
                "expects {}",
                style, id, size - 1, n, n + 1);
   if (n > capacity) resize_capacity(n);
-  nflaws[nlocal] = n;
-  for (int c = 0; c < n; c++) flaws[nlocal][c] = extra[nlocal][m + 2 + c];
+  double *dst = append_flaws(nlocal, n);
+  for (int c = 0; c < n; c++) dst[c] = extra[nlocal][m + 2 + c];
   update_peratom(nlocal);
 }
 
@@ -468,7 +500,7 @@ void FixSPHFlaws::write_data_section_pack(int mth, double **buf)
     for (int c = 0; c < count(i); c++, r++) {
       buf[r][0] = tag;
       buf[r][1] = c;
-      buf[r][2] = flaws[i][c];
+      buf[r][2] = strains(i)[c];
     }
   }
 }
@@ -536,13 +568,14 @@ void FixSPHFlaws::read_data_section(char *keyword, int n, char *buf, tagint id_o
     if (static_cast<int>(from_data.size()) < atom->nlocal) from_data.resize(atom->nlocal, 0);
     from_data[i] = 1;
     if (!strains) {
-      nflaws[i] = utils::inumeric(FLERR, w[1], false, lmp);
+      append_flaws(i, utils::inumeric(FLERR, w[1], false, lmp));
     } else {
       const int c = utils::inumeric(FLERR, w[1], false, lmp);
       if (c < 0 || c >= count(i))
         error->one(FLERR, "Fix {} data section {}: flaw {} of atom {} beyond its count {}", style,
                    keyword, c, w[0], count(i));
-      flaws[i][c] = utils::numeric(FLERR, w[2], false, lmp);
+      // the atom's own range (appended by the count section)
+      pool[flaw_first[i] + c] = utils::numeric(FLERR, w[2], false, lmp);
     }
     update_peratom(i);
   }
@@ -566,5 +599,6 @@ void FixSPHFlaws::read_data_section(char *keyword, int n, char *buf, tagint id_o
 
 double FixSPHFlaws::memory_usage()
 {
-  return (double) atom->nmax * (capacity + 3) * sizeof(double);
+  return (double) atom->nmax * (sizeof(double) * 3 + sizeof(bigint)) +
+      (double) pool.capacity() * sizeof(double);
 }

@@ -48,7 +48,7 @@ class FixSPHFlaws : public Fix {
 
   // flaws of local atom i: count and ascending activation strains
   int count(int i) const { return static_cast<int>(nflaws[i]); }
-  const double *strains(int i) const { return flaws[i]; }
+  const double *strains(int i) const { return pool.data() + flaw_first[i]; }
 
  private:
   bigint seed;
@@ -56,9 +56,18 @@ class FixSPHFlaws : public Fix {
   double k_override, m_override;
   int nbins;
   int seeded;      // 1 once seeded (also from a restart file)
-  int capacity;    // flaws per atom that fit in the storage (global max count)
+  int capacity;    // largest flaw count of any atom (sizes of exchange and restart buffers)
   double *nflaws;
-  double **flaws;
+  // The flaws of all local atoms in one pool, each atom's strains contiguous
+  // from flaw_first[i]: memory for the mean count, not the largest. Flaws do
+  // not change once seeded, so an atom that moves to another slot keeps its
+  // range, and a migrating atom appends its flaws; the ranges of atoms that
+  // left are reclaimed when they make up a fifth of the pool.
+  std::vector<double> pool;
+  bigint *flaw_first;
+  bigint pool_live_estimate;    // pool size after the last compaction
+  double *append_flaws(int i, int n);    // a new range of n values for atom i
+  void maybe_compact(int nvalid);        // atoms [0, nvalid) are live
   double **peratom;    // [count, weakest] for output
   std::vector<double> dist_eps, dist_seeded, dist_weibull;
   int nmax_old;

@@ -9,6 +9,7 @@
                q_pred = q^n + dt q'^n
      force:    rates q'^{n+1}, a^{n+1} at (x^{n+1}, vest, q_pred)
      final:    v += dt/2 a^{n+1} ; q^{n+1} = q^n + dt/2 (q'^n + q'^{n+1})
+   (q^n + dt/2 q'^n is formed in the initial step, the only copy kept)
    with a von Mises radial return after each update of S. The smoothing
    length follows the density, dh/dt = -h/(d rho) drho/dt (d = dimension),
    i.e. h rho^(1/d) is conserved, clamped to [hmin, hmax] per type.
@@ -194,7 +195,7 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
   add_field("sph:vgrad_last", &vgrad_last, 9, EXCHANGE | RESTART | GHOST, LAST_GRADIENT);
   add_field("sph:vgrad_next", &vgrad_next, 9, EXCHANGE | RESTART, LAST_GRADIENT);
   add_field("sph:dh", &dhsml, 0);
-  add_field("sph:dstress", &dstress, 6, 0);
+  add_field("sph:dstress", &dstress, 6, 0, SOLID);
 
   add_evolved("rho", &rho, &drho, ALWAYS);
   add_evolved("energy", &energy, &denergy, ALWAYS);
@@ -218,12 +219,7 @@ FixSPHSolid::~FixSPHSolid()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  for (auto &f : fields) {
-    if (f.vec)
-      memory->destroy(*f.vec);
-    else
-      memory->destroy(*f.arr);
-  }
+  for (auto &f : fields) release(f);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -242,7 +238,7 @@ void FixSPHSolid::add_field(const char *name, double ***arr, int ncomp, unsigned
 FixSPHSolid::Evolved &FixSPHSolid::add_evolved(const char *name, double **value, double **rate,
                                                unsigned need)
 {
-  evolved.push_back({name, value, nullptr, rate, nullptr, 1, need, nullptr, nullptr, nullptr});
+  evolved.push_back({name, value, nullptr, rate, nullptr, 1, need, nullptr, nullptr});
   add_evolved_fields(evolved.back());
   return evolved.back();
 }
@@ -250,17 +246,60 @@ FixSPHSolid::Evolved &FixSPHSolid::add_evolved(const char *name, double **value,
 FixSPHSolid::Evolved &FixSPHSolid::add_evolved(const char *name, double ***value, double ***rate,
                                                int ncomp, unsigned need)
 {
-  evolved.push_back({name, nullptr, value, nullptr, rate, ncomp, need, nullptr, nullptr, nullptr});
+  evolved.push_back({name, nullptr, value, nullptr, rate, ncomp, need, nullptr, nullptr});
   add_evolved_fields(evolved.back());
   return evolved.back();
 }
 
-// start-of-step value and rate, and the predicted value, of an evolved quantity
+// the corrector's base and the predicted value of an evolved quantity
 void FixSPHSolid::add_evolved_fields(Evolved &q)
 {
-  add_field("sph:old", &q.old, q.ncomp, EXCHANGE);
-  add_field("sph:old_rate", &q.old_rate, q.ncomp, EXCHANGE);
-  add_field("sph:pred", &q.pred, q.ncomp, EXCHANGE | RESTART);
+  add_field("sph:corrector_base", &q.corrector_base, q.ncomp, EXCHANGE, q.need);
+  add_field("sph:pred", &q.pred, q.ncomp, EXCHANGE | RESTART, q.need);
+}
+
+void FixSPHSolid::allocate(Field &f)
+{
+  if (allocated(f)) return;
+  const int nmax = atom->nmax;
+  if (f.vec)
+    memory->create(*f.vec, nmax, f.name);
+  else
+    memory->create(*f.arr, nmax, f.ncomp, f.name);
+  double *b = base(f.vec, f.arr);
+  std::fill(b, b + (size_t) nmax * f.ncomp, 0.0);
+}
+
+void FixSPHSolid::release(Field &f)
+{
+  if (!allocated(f)) return;
+  if (f.vec)
+    memory->destroy(*f.vec);
+  else
+    memory->destroy(*f.arr);
+}
+
+FixSPHSolid::Footprint FixSPHSolid::footprint() const
+{
+  Footprint fp;
+  for (const auto &f : fields) {
+    if (!allocated(f)) continue;
+    bool integrator = false;
+    for (const auto &q : evolved)
+      if (f.arr == &q.corrector_base || f.arr == &q.pred) integrator = true;
+    if (f.vec == &eps_p_old || f.vec == &damage_pred || f.vec == &eps_p_pred ||
+        f.vec == &eps_p_rate_pred || f.arr == &vgrad_next)
+      integrator = true;
+    if (integrator)
+      fp.integrator += f.ncomp;
+    else if (f.flags & RATE || f.vec == &dhsml || f.arr == &dstress)
+      fp.rates += f.ncomp;
+    else if (f.flags & (EXCHANGE | RESTART))
+      fp.state += f.ncomp;
+    else
+      fp.derived += f.ncomp;
+  }
+  return fp;
 }
 
 bool FixSPHSolid::integrates(const Evolved &q) const
@@ -292,6 +331,11 @@ int FixSPHSolid::pack_fields(int i, double *buf, unsigned flag, bool comm) const
   int m = 0;
   for (const auto &f : fields) {
     if (!(f.flags & flag) || (comm && !communicated(f))) continue;
+    if (!allocated(f)) {
+      // not needed in this run: the layout of buffers and files stays the same
+      for (int k = 0; k < f.ncomp; k++) buf[m++] = 0.0;
+      continue;
+    }
     const double *src = base(f.vec, f.arr) + (size_t) i * f.ncomp;
     for (int k = 0; k < f.ncomp; k++) buf[m++] = src[k];
   }
@@ -301,8 +345,19 @@ int FixSPHSolid::pack_fields(int i, double *buf, unsigned flag, bool comm) const
 int FixSPHSolid::unpack_fields(int i, const double *buf, unsigned flag, bool comm)
 {
   int m = 0;
-  for (const auto &f : fields) {
+  for (auto &f : fields) {
     if (!(f.flags & flag) || (comm && !communicated(f))) continue;
+    if (!allocated(f)) {
+      // values of a field this run does not need are kept only when there
+      // are some (a restart of a run that needed it, before configure)
+      bool any = false;
+      for (int k = 0; k < f.ncomp; k++) any = any || buf[m + k] != 0.0;
+      if (!any) {
+        m += f.ncomp;
+        continue;
+      }
+      allocate(f);
+    }
     double *dst = base(f.vec, f.arr) + (size_t) i * f.ncomp;
     for (int k = 0; k < f.ncomp; k++) dst[k] = buf[m++];
   }
@@ -372,6 +427,12 @@ void FixSPHSolid::configure(const PairPhysics &p)
   if (p.correction) active |= CORRECTION | SOLID;
   if (p.separate) active |= SEPARATE | SOLID;
   if (p.last_gradient) active |= LAST_GRADIENT | SOLID;
+  for (auto &f : fields) {
+    if (wanted(f))
+      allocate(f);
+    else
+      release(f);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -758,6 +819,45 @@ void FixSPHSolid::setup(int vflag)
   post_force(vflag);
   if (swapped) swap_predicted_state();
   check_setup_step();
+  report_memory();
+}
+
+/* ----------------------------------------------------------------------
+   per-atom memory of this fix by part and of every SPH-FAILURE style, in
+   doubles per atom slot of rank 0 (their memory_usage() over atom->nmax;
+   per-pair buffers of the pair style are included, counted per atom)
+------------------------------------------------------------------------- */
+
+void FixSPHSolid::report_memory()
+{
+  if (comm->me != 0) return;
+  const double slots = MAX(atom->nmax, 1);
+  auto per_atom = [&](double bytes) { return bytes / (slots * sizeof(double)); };
+  const Footprint fp = footprint();
+  std::string parts;
+  double total = fp.total();
+  for (auto *ifix : modify->get_fix_list()) {
+    if (ifix == this || !utils::strmatch(ifix->style, "^sph/")) continue;
+    const double d = per_atom(ifix->memory_usage());
+    total += d;
+    parts += fmt::format(", fix {} {:.2f}", ifix->style, d);
+  }
+  for (auto *icompute : modify->get_compute_list()) {
+    if (!utils::strmatch(icompute->style, "^sph/")) continue;
+    const double d = per_atom(icompute->memory_usage());
+    total += d;
+    parts += fmt::format(", compute {} {:.2f}", icompute->style, d);
+  }
+  if (force->pair && utils::strmatch(force->pair_style, "^sph/solid")) {
+    const double d = per_atom(force->pair->memory_usage());
+    total += d;
+    parts += fmt::format(", pair {} {:.2f}", force->pair_style, d);
+  }
+  utils::logmesg(lmp,
+                 "SPH-FAILURE memory per atom slot (doubles): fix {} {} (state {}, derived {}, "
+                 "rates {}, integrator {}){}; all {:.2f} ({:.0f} bytes)\n",
+                 style, fp.total(), fp.state, fp.derived, fp.rates, fp.integrator, parts, total,
+                 total * sizeof(double));
 }
 
 /* ----------------------------------------------------------------------
@@ -893,13 +993,13 @@ void FixSPHSolid::initial_integrate(int)
     if (!integrates(q)) continue;
     double *value = base(q.value_vec, q.value_arr);
     const double *rate = base(q.rate_vec, q.rate_arr);
-    double *old = q.old[0], *old_rate = q.old_rate[0];
+    double *cbase = q.corrector_base[0];
+    const double half = 0.5 * dtv;
     const int nc = q.ncomp;
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
       for (int k = i * nc; k < (i + 1) * nc; k++) {
-        old[k] = value[k];
-        old_rate[k] = rate[k];
+        cbase[k] = value[k] + half * rate[k];
         value[k] += dtv * rate[k];
       }
     }
@@ -937,14 +1037,14 @@ void FixSPHSolid::final_integrate()
     if (!integrates(q)) continue;
     double *value = base(q.value_vec, q.value_arr);
     const double *rate = base(q.rate_vec, q.rate_arr);
-    const double *old = q.old[0], *old_rate = q.old_rate[0];
+    const double *cbase = q.corrector_base[0];
     double *pred = q.pred[0];
     const int nc = q.ncomp;
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
       for (int k = i * nc; k < (i + 1) * nc; k++) {
         pred[k] = value[k];
-        value[k] = old[k] + half * (old_rate[k] + rate[k]);
+        value[k] = cbase[k] + half * rate[k];
       }
     }
   }
@@ -1019,6 +1119,11 @@ void FixSPHSolid::change_dt(double dtnew, bool at_setup)
 void FixSPHSolid::grow_arrays(int nmax)
 {
   for (auto &f : fields) {
+    if (!allocated(f) && !wanted(f)) continue;
+    if (!allocated(f)) {
+      allocate(f);
+      continue;
+    }
     if (f.vec)
       memory->grow(*f.vec, nmax, f.name);
     else
@@ -1026,6 +1131,7 @@ void FixSPHSolid::grow_arrays(int nmax)
   }
   // new slots (also ghosts) start from zero: no garbage in rates or derived values
   for (auto &f : fields) {
+    if (!allocated(f)) continue;
     double *b = base(f.vec, f.arr);
     for (size_t k = (size_t) nmax_old * f.ncomp; k < (size_t) nmax * f.ncomp; k++) b[k] = 0.0;
   }
@@ -1035,6 +1141,7 @@ void FixSPHSolid::grow_arrays(int nmax)
 void FixSPHSolid::copy_arrays(int i, int j, int)
 {
   for (auto &f : fields) {
+    if (!allocated(f)) continue;
     double *b = base(f.vec, f.arr);
     for (int k = 0; k < f.ncomp; k++) b[(size_t) j * f.ncomp + k] = b[(size_t) i * f.ncomp + k];
   }
@@ -1044,6 +1151,7 @@ void FixSPHSolid::set_arrays(int i)
 {
   if (keep_data_state(i)) return;
   for (auto &f : fields) {
+    if (!allocated(f)) continue;
     double *b = base(f.vec, f.arr);
     for (int k = 0; k < f.ncomp; k++) b[(size_t) i * f.ncomp + k] = 0.0;
   }
@@ -1413,9 +1521,17 @@ void FixSPHSolid::read_data_section(char *keyword, int n, char *buf, tagint id_o
       data_hfloor[t] = MAX(data_hfloor[t], utils::numeric(FLERR, words[3], false, lmp));
       continue;
     }
-    const Field &f = *layout[which].second;
+    Field &f = const_cast<Field &>(*layout[which].second);
+    double v[9];
+    bool any = false;
+    for (int k = 0; k < f.ncomp; k++) {
+      v[k] = utils::numeric(FLERR, words[2 + k], false, lmp);
+      any = any || v[k] != 0.0;
+    }
+    if (!allocated(f) && !any) continue;    // a field this run may not need (see unpack_fields)
+    allocate(f);
     double *dst = base(f.vec, f.arr) + (size_t) i * f.ncomp;
-    for (int k = 0; k < f.ncomp; k++) dst[k] = utils::numeric(FLERR, words[2 + k], false, lmp);
+    for (int k = 0; k < f.ncomp; k++) dst[k] = v[k];
   }
   if (mapflag) {
     atom->map_delete();
@@ -1499,9 +1615,7 @@ void FixSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 
 double FixSPHSolid::memory_usage()
 {
-  int n = 0;
-  for (const auto &f : fields) n += f.ncomp;
-  return (double) atom->nmax * n * sizeof(double);
+  return (double) atom->nmax * footprint().total() * sizeof(double);
 }
 
 void *FixSPHSolid::extract(const char *name, int &dim)

@@ -123,9 +123,24 @@ class FixSPHSolid : public Fix, public SPHFailure::SolidState {
   int pack_fields(int i, double *buf, unsigned flag, bool comm) const;
   int unpack_fields(int i, const double *buf, unsigned flag, bool comm);
   static double *base(double **vec, double ***arr) { return vec ? *vec : (*arr)[0]; }
+  // a field is allocated only while this run needs it, or while it holds
+  // values read from a restart or data file or migrated with an atom before
+  // the pair has said what the run needs (configure)
+  static bool allocated(const Field &f) { return f.vec ? *f.vec != nullptr : *f.arr != nullptr; }
+  bool wanted(const Field &f) const { return (f.need & active) == f.need; }
+  void allocate(Field &f);
+  void release(Field &f);
+  // doubles per atom held now, by part: state, derived, rates, integrator
+  struct Footprint {
+    int state = 0, derived = 0, rates = 0, integrator = 0;
+    int total() const { return state + derived + rates + integrator; }
+  };
+  Footprint footprint() const;
+  void report_memory();
 
-  // Heun predictor-corrector: each evolved quantity with its rate, its value
-  // and rate at the start of the step, and the predicted value of the last
+  // Heun predictor-corrector: each evolved quantity with its rate, the
+  // corrector's base q^n + dt/2 q'^n (formed at the start of the step, so
+  // that neither q^n nor q'^n is kept), and the predicted value of the last
   // force evaluation (kept so that split runs continue exactly). A deque:
   // the field table keeps pointers to the members of its elements.
   struct Evolved {
@@ -134,7 +149,7 @@ class FixSPHSolid : public Fix, public SPHFailure::SolidState {
     double **rate_vec, ***rate_arr;
     int ncomp;
     unsigned need;
-    double **old, **old_rate, **pred;    // [nmax][ncomp], owned here
+    double **corrector_base, **pred;    // [nmax][ncomp], owned here
   };
   std::deque<Evolved> evolved;
   const Evolved *evolved_h;    // h always evolves: its prediction marks atoms that took a step
