@@ -45,6 +45,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "update.h"
 
 #include "library.h"
@@ -74,7 +75,7 @@ static constexpr double BIG_GAP = 1.0e300;
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), flawfix(nullptr), core(nullptr), table(nullptr), threshold(1.0),
-    pseudoplastic(false),
+    pseudoplastic(false), convert_rebuilds(true),
     state(nullptr), ncols(kStateCols), nconverted(0), nmax_old(0), breed(false),
     inflow(nullptr), nmax_inflow(0), twin_offset(0), nbred(0), mass_bred(0.0),
     data_warned(false)
@@ -313,6 +314,16 @@ void FixSPHDamage::init()
                  "conversion must conserve mass",
                  style, t, d, atom->mass[t], atom->mass[d]);
   }
+  // the lists hold the pairs within the cutoff of each type pair: they stay
+  // valid when the damaged type has the cutoffs of the type it replaces (the
+  // pair style's cutoffs are set before the fixes are initialised)
+  convert_rebuilds = neighbor->exclude != 0 || !force->pair || !force->pair->cutsq;
+  for (int t = 1; t <= ntypes && !convert_rebuilds; t++) {
+    if (!convert_to[t]) continue;
+    for (int k = 1; k <= ntypes; k++)
+      if (force->pair->cutsq[t][k] != force->pair->cutsq[convert_to[t]][k])
+        convert_rebuilds = true;
+  }
 }
 
 // atoms of a damaged species are fully damaged, before the first forces
@@ -443,8 +454,7 @@ void FixSPHDamage::end_of_step()
   }
   if (counts_all[0] > 0.0) {
     nconverted += static_cast<bigint>(counts_all[0]);
-    // the damaged type may have another neighbour cutoff: rebuild the lists
-    next_reneighbor = update->ntimestep + 1;
+    if (convert_rebuilds) next_reneighbor = update->ntimestep + 1;
   }
   // parents without a bred node breed one at the next step's re-neighbouring
   if (counts_all[2] > 0.0) next_reneighbor = update->ntimestep + 1;

@@ -76,6 +76,9 @@ class FixSPHDamage : public Fix {
   double threshold;
   bool pseudoplastic;    // strain measure: sigma_t / E (+ plastic strain)
   std::vector<int> convert_to;      // type -> damaged type (0 = none)
+  // a conversion changes the neighbour lists (another cutoff of the damaged
+  // type, or type exclusions): rebuild them at the next step
+  bool convert_rebuilds;
   std::vector<int> damaged_type;    // 1 if the type is a damaged species
   double **state;    // per atom: strain, largest strain, activated flaws
                      // [breed: original mass, partner ID, nodes bred]

@@ -7,6 +7,7 @@ conservation of mass, momentum and energy across the type conversion.
 """
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -295,3 +296,42 @@ def test_damaged_type_needs_material(tmp_path):
     expect_error(text.format(boundary="s s p", nx=6, ny=6, seed=1, flawopts="") +
                  "fix d all sph/damage flaws flaws convert 1 2\nrun 0\n", str(tmp_path),
                  r"damaged type 2 has no material")
+
+
+def _conversion_run(tmp_path, lump_h):
+    """The damaging strip of sphtest, 300 steps, conversions counted per step.
+    lump_h: None, or the h / dx of one atom of the strip made of the damaged
+    type at the start (it sets the smoothing-length cap, so the cutoff, of
+    that type)."""
+    from sphtest import STRIP_ATOMS, STRIP_BOX, strip_styles
+
+    lump = ""
+    h = "h $(1.3*v_dx)"
+    if lump_h is not None:
+        lump = "set atom 1 type 2\n"
+        h = "h v_hv"
+    script = (STRIP_BOX + STRIP_ATOMS + lump +
+              f"variable hv atom (type==1)*1.3*v_dx+(type==2)*{lump_h or 0}*v_dx\n" +
+              strip_styles(h=h) + """
+neigh_modify every 1 delay 0 check yes
+timestep 2e-8
+thermo_style custom step f_dmg[3]
+thermo 1
+run 300
+""")
+    run = run_lammps(script, str(tmp_path))
+    converted = run.thermo[-1]["f_dmg[3]"]
+    steps = sum(1 for a, b in zip(converted[:-1], converted[1:]) if b > a)
+    builds = int(re.search(r"Neighbor list builds = (\d+)", run.output).group(1))
+    return steps, builds
+
+
+def test_conversion_rebuilds_lists_only_when_the_cutoff_changes(tmp_path):
+    # same cutoff for the damaged type: the lists stay valid, no rebuild per conversion
+    steps, builds = _conversion_run(tmp_path / "same", None)
+    assert steps >= 10, steps
+    assert builds < steps / 2, (builds, steps)
+    # the damaged type has a larger cutoff: every step that converts rebuilds
+    steps2, builds2 = _conversion_run(tmp_path / "larger", 2.6)
+    assert steps2 >= 10, steps2
+    assert builds2 >= steps2, (builds2, steps2)
