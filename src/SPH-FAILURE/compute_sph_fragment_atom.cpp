@@ -229,7 +229,7 @@ ComputeSPHFragmentAtom::~ComputeSPHFragmentAtom()
 void ComputeSPHFragmentAtom::init()
 {
   if (atom->tag_enable == 0) error->all(FLERR, "Compute {} requires atom IDs", style);
-  const auto fixes = modify->get_fix_by_style("^sph/solid$");
+  const auto fixes = modify->get_fix_by_style("^sph/solid");
   fix = fixes.empty() ? nullptr : fixes.front();
   if (!fix && hconst <= 0.0)
     error->all(FLERR,

@@ -138,7 +138,7 @@ void ComputeSPHFragments::init()
 {
   fragatom = lookup_atom_compute();
   fragatom->request_fragment_index();
-  const auto fixes = modify->get_fix_by_style("^sph/solid$");
+  const auto fixes = modify->get_fix_by_style("^sph/solid");
   fix = fixes.empty() ? nullptr : fixes.front();
   evaluated_step = -1;
 }

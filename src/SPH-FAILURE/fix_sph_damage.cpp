@@ -252,6 +252,10 @@ int FixSPHDamage::setmask()
 
 void FixSPHDamage::init()
 {
+  nthreads = 1;
+#if defined(_OPENMP)
+  if (modify->get_fix_by_id("package_omp")) nthreads = MAX(1, comm->nthreads);
+#endif
   from_data.clear();
   // each fix grows the damage of its atoms: two on one atom double the rate
   const int nlocal = atom->nlocal;
@@ -358,6 +362,12 @@ void FixSPHDamage::end_of_step()
     if (nall > 0) std::fill(&inflow[0][0], &inflow[0][0] + (size_t) nall * kInflowCols, 0.0);
   }
 
+  // on the threads of package omp, unless nodes breed (a parcel goes to
+  // another atom)
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1 && !breed) schedule(static) \
+    reduction(+ : nconv, ntransfer, npending, passed)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (damaged_type[type[i]]) {

@@ -79,6 +79,7 @@ class FixSPHDamage : public Fix {
   // a conversion changes the neighbour lists (another cutoff of the damaged
   // type, or type exclusions): rebuild them at the next step
   bool convert_rebuilds;
+  int nthreads = 1;    // OpenMP threads of the per-atom loop (package omp, convert mode)
   std::vector<int> damaged_type;    // 1 if the type is a damaged species
   double **state;    // per atom: strain, largest strain, activated flaws
                      // [breed: original mass, partner ID, nodes bred]

@@ -383,6 +383,14 @@ void FixSPHSolid::init()
 {
   if (modify->get_fix_by_style("^sph/solid").size() > 1)
     error->all(FLERR, "Only one fix {} may be defined", style);
+  // the per-atom loops on the threads of package omp (OPENMP package)
+  int threads = 1;
+#if defined(_OPENMP)
+  if (modify->get_fix_by_id("package_omp")) threads = MAX(1, comm->nthreads);
+#endif
+  if (threads != nthreads && threads > 1 && comm->me == 0)
+    utils::logmesg(lmp, "fix {} {}: per-atom loops on {} OpenMP threads\n", style, id, threads);
+  nthreads = threads;
   // the predictor-corrector and the rates of the pair are one Verlet step;
   // rRESPA would call neither at its inner levels
   if (utils::strmatch(update->integrate_style, "^respa"))
@@ -619,6 +627,9 @@ void FixSPHSolid::refresh_derived()
   const bool solid = active & SOLID;
   const MaterialTable &table = *physics.materials;
 
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
   for (int i = 0; i < nlocal; i++) {
     const Material *mat = table.of_type(type[i]);
     if (!mat) {
@@ -749,6 +760,9 @@ void FixSPHSolid::finalize_rates()
   const bool last_gradient = active & LAST_GRADIENT;
   const bool add_work = !physics.pair_work;
   const MaterialTable &table = *physics.materials;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (solid && table.of_type(atom->type[i])) {
       double *L = vgrad[i];
@@ -980,6 +994,9 @@ void FixSPHSolid::initial_integrate(int)
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
   dt_step = dtv;
 
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || !move_atoms) continue;
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
@@ -996,6 +1013,9 @@ void FixSPHSolid::initial_integrate(int)
     double *cbase = q.corrector_base[0];
     const double half = 0.5 * dtv;
     const int nc = q.ncomp;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
       for (int k = i * nc; k < (i + 1) * nc; k++) {
@@ -1005,6 +1025,9 @@ void FixSPHSolid::initial_integrate(int)
     }
   }
   const bool strength = active & SOLID;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     clamp_h(i);
@@ -1028,6 +1051,9 @@ void FixSPHSolid::final_integrate()
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
   const double half = 0.5 * dtv;
 
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || !move_atoms) continue;
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
@@ -1040,6 +1066,9 @@ void FixSPHSolid::final_integrate()
     const double *cbase = q.corrector_base[0];
     double *pred = q.pred[0];
     const int nc = q.ncomp;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
       for (int k = i * nc; k < (i + 1) * nc; k++) {
@@ -1049,6 +1078,9 @@ void FixSPHSolid::final_integrate()
     }
   }
   const bool strength = active & SOLID;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     clamp_h(i);
@@ -1091,6 +1123,9 @@ double FixSPHSolid::courant_limit()
   const MaterialTable &table = *physics.materials;
 
   double dtmin = std::numeric_limits<double>::infinity();
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static) reduction(min : dtmin)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || !table.of_type(type[i])) continue;
     const double c = longitudinal_speed(soundspeed[i], solid ? shear[i] : 0.0, rho[i]);
@@ -1383,7 +1418,7 @@ void FixSPHSolid::warn_unused_restart_fixes()
       if (used[i]) continue;
       const std::string fstyle = styles[i], fid = ids[i];
       std::string what;
-      if (fstyle == "sph/solid")
+      if (utils::strmatch(fstyle, "^sph/solid"))
         what = "the SPH state of every atom (density, energy, smoothing length, deviatoric "
                "stress, plastic strain, damage, predicted state) and the smoothing-length limits";
       else if (fstyle == "sph/flaws")

@@ -76,6 +76,9 @@ class FixSPHSolid : public Fix, public SPHFailure::SolidState {
   }
   void clone_state(int from, int to) override { copy_arrays(from, to, 0); }
 
+ protected:
+  int nthreads = 1;    // OpenMP threads of the per-atom loops (package omp)
+
  private:
   // per type: 1 if its damage does not scale its stress (fix sph/damage mode
   // breed carries the failed fraction by separate damaged nodes)

@@ -45,6 +45,10 @@
 #include <dlfcn.h>
 #include <type_traits>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 using namespace LAMMPS_NS;
 using namespace SPHFailure;
 
@@ -72,7 +76,8 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), eta_max(0.0), state(nullptr), nmax_art(0), artstress(nullptr), spacing(nullptr),
     nmax_rk(0), rk_moments(nullptr), rk_corr(nullptr), rk_msize(0), rk_csize(0),
     rk_volume(nullptr), rk_invmass(nullptr), rk_pair_kernel(nullptr), rk_pair_j(nullptr),
-    rk_pair_first(nullptr), nmax_rk_pairs(0), nmax_rk_list(0), pair_comm(COMM_FRAGMENT)
+    rk_pair_count(nullptr), rk_pair_first(nullptr), nmax_rk_pairs(0), nmax_rk_list(0),
+    pair_comm(COMM_FRAGMENT), nthreads(1)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -118,7 +123,16 @@ PairSPHSolid::~PairSPHSolid()
   memory->destroy(rk_invmass);
   memory->destroy(rk_pair_kernel);
   memory->destroy(rk_pair_j);
+  memory->destroy(rk_pair_count);
   memory->destroy(rk_pair_first);
+  for (auto &t : thread_accum) {
+    memory->destroy(t.f);
+    memory->destroy(t.de);
+    memory->destroy(t.drho);
+    memory->destroy(t.L);
+    memory->destroy(t.B);
+    memory->destroy(t.moments);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -636,6 +650,9 @@ void PairSPHSolid::artificial_stress_all()
   const int dim = domain->dimension;
   const double *rho = state->rho;
   double **sig = state->sigma;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
   for (int i = 0; i < nall; i++) {
     if (t2m[type[i]] < 0) continue;
     artificial_stress(sig[i], tensile_eps, artstress[i]);
@@ -643,6 +660,121 @@ void PairSPHSolid::artificial_stress_all()
     // (V^(1/d) without pow: sqrt in 2-D, cbrt in 3-D)
     const double vol = (rho[i] > 0.0) ? m / rho[i] : 0.0;
     spacing[i] = (dim == 2) ? std::sqrt(vol) : (dim == 3 ? std::cbrt(vol) : vol);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the loops on one thread, or on nthreads (pair style sph/solid/omp): the
+   list entries in contiguous chunks, the first thread adding to the real
+   arrays and every other to its own, summed into them after the loop.  A
+   pair virial (per-atom virial, or no f.r virial) runs on one thread: it is
+   tallied per pair into shared sums.
+------------------------------------------------------------------------- */
+
+PairSPHSolid::Accum PairSPHSolid::shared_accum() const
+{
+  Accum a;
+  a.f = atom->f;
+  a.de = state->denergy;
+  a.drho = state->drho;
+  a.L = state->vgrad;
+  a.B = state->bmat;
+  a.moments = rk_moments;
+  a.tally = evflag != 0;
+  return a;
+}
+
+void PairSPHSolid::grow_thread_accum(unsigned parts)
+{
+  if (static_cast<int>(thread_accum.size()) < nthreads) thread_accum.resize(nthreads);
+  const int nmax = atom->nmax;
+  for (int t = 1; t < nthreads; t++) {
+    ThreadAccum &a = thread_accum[t];
+    if (a.nmax < nmax) {
+      memory->destroy(a.f);
+      memory->destroy(a.de);
+      memory->destroy(a.drho);
+      memory->destroy(a.L);
+      memory->destroy(a.B);
+      memory->destroy(a.moments);
+      a.nmax = nmax;
+      a.msize = 0;
+    }
+    if ((parts & ACC_F) && !a.f) memory->create(a.f, a.nmax, 3, "pair:thread_f");
+    if ((parts & ACC_DE) && !a.de) memory->create(a.de, a.nmax, "pair:thread_de");
+    if ((parts & ACC_DRHO) && !a.drho) memory->create(a.drho, a.nmax, "pair:thread_drho");
+    if ((parts & ACC_L) && !a.L) memory->create(a.L, a.nmax, 9, "pair:thread_L");
+    if ((parts & ACC_B) && !a.B) memory->create(a.B, a.nmax, 6, "pair:thread_B");
+    if ((parts & ACC_MOMENTS) && a.msize != rk_msize) {
+      memory->destroy(a.moments);
+      memory->create(a.moments, a.nmax, rk_msize, "pair:thread_moments");
+      a.msize = rk_msize;
+    }
+  }
+}
+
+template <class Body> void PairSPHSolid::run_loops(unsigned parts, Body body)
+{
+  const Accum shared = shared_accum();
+  const int inum = list->inum;
+  if (nthreads <= 1 || (evflag && vflag_either)) {
+    body(shared, 0, inum);
+    return;
+  }
+  grow_thread_accum(parts);
+  const int nall = atom->nlocal + atom->nghost;
+  const int nt = nthreads;
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nt)
+#endif
+  {
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
+    Accum acc = shared;
+    acc.tally = false;    // only eflag: the pairs tally no energy (the fix's internal energy)
+    if (tid > 0) {
+      ThreadAccum &t = thread_accum[tid];
+      auto zero = [nall](double *p, int n) {
+        if (p) std::fill(p, p + static_cast<size_t>(nall) * n, 0.0);
+      };
+      if (parts & ACC_F) zero(t.f[0], 3);
+      if (parts & ACC_DE) zero(t.de, 1);
+      if (parts & ACC_DRHO) zero(t.drho, 1);
+      if (parts & ACC_L) zero(t.L[0], 9);
+      if (parts & ACC_B) zero(t.B[0], 6);
+      if (parts & ACC_MOMENTS) zero(t.moments[0], rk_msize);
+      acc.f = t.f;
+      acc.de = t.de;
+      acc.drho = t.drho;
+      acc.L = t.L;
+      acc.B = t.B;
+      acc.moments = t.moments;
+    }
+    const int lo = static_cast<int>(static_cast<bigint>(inum) * tid / nt);
+    const int hi = static_cast<int>(static_cast<bigint>(inum) * (tid + 1) / nt);
+    body(acc, lo, hi);
+#if defined(_OPENMP)
+#pragma omp barrier
+#pragma omp for schedule(static)
+#endif
+    for (int i = 0; i < nall; i++) {
+      for (int t = 1; t < nt; t++) {
+        const ThreadAccum &a = thread_accum[t];
+        if (parts & ACC_F)
+          for (int k = 0; k < 3; k++) shared.f[i][k] += a.f[i][k];
+        if (parts & ACC_DE) shared.de[i] += a.de[i];
+        if (parts & ACC_DRHO) shared.drho[i] += a.drho[i];
+        if (parts & ACC_L)
+          for (int k = 0; k < 9; k++) shared.L[i][k] += a.L[i][k];
+        if (parts & ACC_B)
+          for (int k = 0; k < 6; k++) shared.B[i][k] += a.B[i][k];
+        if (parts & ACC_MOMENTS)
+          for (int k = 0; k < rk_msize; k++) shared.moments[i][k] += a.moments[i][k];
+      }
+    }
   }
 }
 
@@ -656,7 +788,9 @@ template <int NEWTON> void PairSPHSolid::dispatch()
     else if (solid_path)
       eval_solid_dispatch<Shape, NEWTON>(shape);
     else
-      eval_forces<Shape, NEWTON>(shape);
+      run_loops(ACC_F | ACC_DE | ACC_DRHO, [&](const Accum &a, int lo, int hi) {
+        eval_forces<Shape, NEWTON>(shape, a, lo, hi);
+      });
   });
 }
 
@@ -664,10 +798,11 @@ template <int NEWTON> void PairSPHSolid::dispatch()
    momentum, energy and continuity equations (see the file header)
 ------------------------------------------------------------------------- */
 
-template <class Shape, int NEWTON> void PairSPHSolid::eval_forces(const Shape &shape)
+template <class Shape, int NEWTON>
+void PairSPHSolid::eval_forces(const Shape &shape, const Accum &acc, int iifrom, int iito)
 {
   double **x = atom->x;
-  double **f = atom->f;
+  double **f = acc.f;
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
   const int *type = atom->type;
@@ -677,8 +812,8 @@ template <class Shape, int NEWTON> void PairSPHSolid::eval_forces(const Shape &s
   const double *cs = state->soundspeed;
   const double *h = state->hsml;
   double **vest = state->vest;
-  double *drho = state->drho;
-  double *de = state->denergy;
+  double *drho = acc.drho;
+  double *de = acc.de;
   const int dim = domain->dimension;
   const double sigma = Shape::sigma(dim);
   const double eta2 = Shape::eta_max * Shape::eta_max;
@@ -690,7 +825,7 @@ template <class Shape, int NEWTON> void PairSPHSolid::eval_forces(const Shape &s
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (t2m[itype] < 0) continue;
@@ -739,7 +874,7 @@ template <class Shape, int NEWTON> void PairSPHSolid::eval_forces(const Shape &s
         drho[j] += mi * rhoj / rhoi * rate;
         de[j] += mi * (p[j] * inv_rhoij + 0.5 * visc) * rate;
       }
-      if (evflag) ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, fpair, dx, dy, dz);
+      if (acc.tally) ev_tally(i, j, nlocal, NEWTON, 0.0, 0.0, fpair, dx, dy, dz);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
@@ -754,16 +889,19 @@ void PairSPHSolid::eval_solid_dispatch(const Shape &shape)
 {
   const bool tensile = tensile_eps > 0.0;
   const int code = (tensile ? 1 : 0) + (corrected ? 2 : 0) + (domain->dimension == 3 ? 4 : 0);
+  const unsigned parts = ACC_F | ACC_DE | ACC_DRHO | ACC_L | (corrected ? ACC_B : 0u);
+  // clang-format off
   switch (code) {
-    case 0: eval_solid<Shape, NEWTON, 0, 0, 2>(shape); break;
-    case 1: eval_solid<Shape, NEWTON, 1, 0, 2>(shape); break;
-    case 2: eval_solid<Shape, NEWTON, 0, 1, 2>(shape); break;
-    case 3: eval_solid<Shape, NEWTON, 1, 1, 2>(shape); break;
-    case 4: eval_solid<Shape, NEWTON, 0, 0, 3>(shape); break;
-    case 5: eval_solid<Shape, NEWTON, 1, 0, 3>(shape); break;
-    case 6: eval_solid<Shape, NEWTON, 0, 1, 3>(shape); break;
-    default: eval_solid<Shape, NEWTON, 1, 1, 3>(shape);
+    case 0: run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_solid<Shape, NEWTON, 0, 0, 2>(shape, a, lo, hi); }); break;
+    case 1: run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_solid<Shape, NEWTON, 1, 0, 2>(shape, a, lo, hi); }); break;
+    case 2: run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_solid<Shape, NEWTON, 0, 1, 2>(shape, a, lo, hi); }); break;
+    case 3: run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_solid<Shape, NEWTON, 1, 1, 2>(shape, a, lo, hi); }); break;
+    case 4: run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_solid<Shape, NEWTON, 0, 0, 3>(shape, a, lo, hi); }); break;
+    case 5: run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_solid<Shape, NEWTON, 1, 0, 3>(shape, a, lo, hi); }); break;
+    case 6: run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_solid<Shape, NEWTON, 0, 1, 3>(shape, a, lo, hi); }); break;
+    default: run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_solid<Shape, NEWTON, 1, 1, 3>(shape, a, lo, hi); });
   }
+  // clang-format on
 }
 
 /* ----------------------------------------------------------------------
@@ -783,12 +921,12 @@ void PairSPHSolid::eval_solid_dispatch(const Shape &shape)
 ------------------------------------------------------------------------- */
 
 template <class Shape, int NEWTON, int TENSILE, int CORRECTION, int DIM>
-void PairSPHSolid::eval_solid(const Shape &shape)
+void PairSPHSolid::eval_solid(const Shape &shape, const Accum &acc, int iifrom, int iito)
 {
   // symmetric tensors [xx yy zz xy xz yz]: index of component (a, b)
   static constexpr int kSym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
   double **x = atom->x;
-  double **f = atom->f;
+  double **f = acc.f;
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
   const int *type = atom->type;
@@ -800,12 +938,12 @@ void PairSPHSolid::eval_solid(const Shape &shape)
   double **sig = state->sigma;
   double **art = artstress;
   const double *dp = spacing;
-  double *de = state->denergy;
-  double **L = state->vgrad;
-  double **B = state->bmat;
+  double *de = acc.de;
+  double **L = acc.L;
+  double **B = acc.B;
   const double *frag = (separate_every > 0) ? state->fragment : nullptr;
   const double *pres = state->pressure;
-  double *drho_acc = state->drho;    // only the contact pairs' volumetric rate
+  double *drho_acc = acc.drho;    // only the contact pairs' volumetric rate
   const double sigma_d = Shape::sigma(DIM);
   const double eta2 = Shape::eta_max * Shape::eta_max;
   const double a_visc = alpha, b_visc = beta, n_art = tensile_n;
@@ -817,7 +955,7 @@ void PairSPHSolid::eval_solid(const Shape &shape)
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (t2m[itype] < 0) continue;
@@ -941,7 +1079,7 @@ void PairSPHSolid::eval_solid(const Shape &shape)
       for (int a = 0; a < DIM; a++) fi[a] += fij[a];
       if (NEWTON || j < nlocal)
         for (int a = 0; a < DIM; a++) f[j][a] -= fij[a];
-      if (evflag)
+      if (acc.tally)
         ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fij[0], fij[1], fij[2], d[0], d[1], d[2]);
     }
     for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
@@ -986,19 +1124,22 @@ template <class Shape, int NEWTON>
 void PairSPHSolid::eval_crk_dispatch(const Shape &shape)
 {
   const bool tensile = tensile_eps > 0.0;
+  const unsigned parts = ACC_F | ACC_DE | ACC_DRHO | ACC_L;
+  // clang-format off
   if (domain->dimension == 3) {
     rk_corrections<Shape, NEWTON, 3>(shape);
     if (tensile)
-      eval_crk<Shape, NEWTON, 1, 3>(shape);
+      run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk<Shape, NEWTON, 1, 3>(shape, a, lo, hi); });
     else
-      eval_crk<Shape, NEWTON, 0, 3>(shape);
+      run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk<Shape, NEWTON, 0, 3>(shape, a, lo, hi); });
   } else {
     rk_corrections<Shape, NEWTON, 2>(shape);
     if (tensile)
-      eval_crk<Shape, NEWTON, 1, 2>(shape);
+      run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk<Shape, NEWTON, 1, 2>(shape, a, lo, hi); });
     else
-      eval_crk<Shape, NEWTON, 0, 2>(shape);
+      run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk<Shape, NEWTON, 0, 2>(shape, a, lo, hi); });
   }
+  // clang-format on
 }
 
 // the moments of every local atom (own and, with newton, the ghosts'
@@ -1031,7 +1172,9 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     if (list->inum + 1 > nmax_rk_list) {
       nmax_rk_list = list->inum + 1 + list->inum / 8;
       memory->destroy(rk_pair_first);
+      memory->destroy(rk_pair_count);
       memory->create(rk_pair_first, nmax_rk_list, "pair:rk_pair_first");
+      memory->create(rk_pair_count, nmax_rk_list, "pair:rk_pair_count");
     }
   }
   double **x = atom->x;
@@ -1061,16 +1204,63 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     Moments::add(rk_moments[i], vol[i], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0), 0.0);
   }
 
+  // every list entry has the slots of all its neighbours, from which the
+  // moments pass keeps the interacting ones (so the entries are independent)
   const int inum = list->inum;
+  {
+    bigint first = 0;
+    for (int ii = 0; ii < inum; ii++) {
+      rk_pair_first[ii] = first;
+      first += list->numneigh[list->ilist[ii]];
+    }
+  }
+  run_loops(ACC_MOMENTS, [&](const Accum &a, int lo, int hi) {
+    rk_moments_loop<Shape, NEWTON, DIM>(shape, a, lo, hi);
+  });
+  if (NEWTON) {
+    pair_comm = COMM_RK_MOMENTS;
+    comm->reverse_comm(this, rk_msize);
+  }
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
+  for (int i = 0; i < nlocal; i++) {
+    if (t2m[type[i]] < 0) continue;
+    double c[RKCorrection<DIM>::kSize];
+    RKCorrection<DIM>::from_moments(rk_moments[i], c);
+    RKPairForm<DIM>::from_correction(c, rk_corr[i]);
+  }
+  pair_comm = COMM_RK_CORRECTION;
+  comm->forward_comm(this, rk_csize);
+  pair_comm = COMM_FRAGMENT;
+}
+
+// the kernel of the listed pairs of entries [iifrom, iito), the
+// interacting ones kept, and their moments (into acc.moments)
+template <class Shape, int NEWTON, int DIM>
+void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iifrom, int iito)
+{
+  using Moments = RKMoments<DIM>;
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double *h = state->hsml;
+  const double *frag = (separate_every > 0) ? state->fragment : nullptr;
+  const int *t2m = table.type_map();
+  const double sigma_d = Shape::sigma(DIM);
+  const double eta2 = Shape::eta_max * Shape::eta_max;
+  auto hpow = [](double invh) { return DIM == 3 ? invh * invh * invh : invh * invh; };
+  const double *vol = rk_volume;
+  double **moments = acc.moments;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   double *pair_kernel = rk_pair_kernel;
   int *pair_j = rk_pair_j;
-  bigint npair = 0;
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
-    rk_pair_first[ii] = npair;
+    const bigint first = rk_pair_first[ii];
+    rk_pair_count[ii] = 0;
     if (t2m[type[i]] < 0) continue;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -1080,7 +1270,7 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     // iterations are independent: the square root, divisions and kernel
     // polynomials of several pairs are then in flight at once.  Every pair is
     // written at the next free slot, which only the interacting ones keep.
-    const bigint first = npair;
+    bigint npair = first;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double rsq = 0.0;
@@ -1099,8 +1289,9 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
       pair_kernel[2 * npair + 1] = norm * invh * shape.df(r * invh) * inv_r;
       npair += inside ? 1 : 0;
     }
+    rk_pair_count[ii] = static_cast<int>(npair - first);
     const double Vi = vol[i];
-    double *mi = rk_moments[i];
+    double *mi = moments[i];
     for (bigint k = first; k < npair; k++) {
       const int j = pair_j[k];
       // atoms of different fragments meet only in contact, outside the moments
@@ -1108,33 +1299,19 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
       if (crack_active && crack_cut(i, j, x[i], x[j])) continue;
       double d[3];
       for (int a = 0; a < DIM; a++) d[a] = xi[a] - x[j][a];
-      Moments::add_pair(mi, (NEWTON || j < nlocal) ? rk_moments[j] : nullptr, vol[j], Vi, d,
+      Moments::add_pair(mi, (NEWTON || j < nlocal) ? moments[j] : nullptr, vol[j], Vi, d,
                         pair_kernel[2 * k], pair_kernel[2 * k + 1]);
     }
   }
-  rk_pair_first[inum] = npair;
-  if (NEWTON) {
-    pair_comm = COMM_RK_MOMENTS;
-    comm->reverse_comm(this, rk_msize);
-  }
-  for (int i = 0; i < nlocal; i++) {
-    if (t2m[type[i]] < 0) continue;
-    double c[RKCorrection<DIM>::kSize];
-    RKCorrection<DIM>::from_moments(rk_moments[i], c);
-    RKPairForm<DIM>::from_correction(c, rk_corr[i]);
-  }
-  pair_comm = COMM_RK_CORRECTION;
-  comm->forward_comm(this, rk_csize);
-  pair_comm = COMM_FRAGMENT;
 }
 
 template <class Shape, int NEWTON, int TENSILE, int DIM>
-void PairSPHSolid::eval_crk(const Shape &shape)
+void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, int iito)
 {
   static constexpr int kSym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
   using PairForm = RKPairForm<DIM>;
   double **x = atom->x;
-  double **f = atom->f;
+  double **f = acc.f;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double *rho = state->rho;
@@ -1146,9 +1323,9 @@ void PairSPHSolid::eval_crk(const Shape &shape)
   double **Llast = limiter ? state->vgrad_last : nullptr;
   double **art = artstress;
   const double *dp = spacing;
-  double *de = state->denergy;
-  double *drho_acc = state->drho;    // only the contact pairs' volumetric rate
-  double **L = state->vgrad;
+  double *de = acc.de;
+  double *drho_acc = acc.drho;    // only the contact pairs' volumetric rate
+  double **L = acc.L;
   const double *frag = (separate_every > 0) ? state->fragment : nullptr;
   const int *t2m = table.type_map();
   const double sigma_d = Shape::sigma(DIM);
@@ -1163,7 +1340,7 @@ void PairSPHSolid::eval_crk(const Shape &shape)
   const double *vol = rk_volume, *invmass = rk_invmass;
   const double *pair_kernel = rk_pair_kernel;
   const int *pair_j = rk_pair_j;
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     if (t2m[type[i]] < 0) continue;
     const double rhoi = rho[i], Vi = vol[i], inv_mi = invmass[i], ci = cs[i], hi = h[i];
@@ -1175,7 +1352,7 @@ void PairSPHSolid::eval_crk(const Shape &shape)
     double Li[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double dei = 0.0, divi_contact = 0.0;
 
-    for (bigint k = rk_pair_first[ii]; k < rk_pair_first[ii + 1]; k++) {
+    for (bigint k = rk_pair_first[ii]; k < rk_pair_first[ii] + rk_pair_count[ii]; k++) {
       // the interacting pairs of the moments pass
       const double W = pair_kernel[2 * k], gw = pair_kernel[2 * k + 1];
       const int j = pair_j[k];
@@ -1339,7 +1516,7 @@ void PairSPHSolid::eval_crk(const Shape &shape)
       for (int a = 0; a < DIM; a++) fi[a] += fij[a];
       if (own_j)
         for (int a = 0; a < DIM; a++) f[j][a] -= fij[a];
-      if (evflag)
+      if (acc.tally)
         ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fij[0], fij[1], fij[2], d[0], d[1], d[2]);
     }
     for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
@@ -1353,10 +1530,15 @@ void PairSPHSolid::eval_crk(const Shape &shape)
 
 double PairSPHSolid::memory_usage()
 {
+  double threads = 0.0;
+  for (const auto &t : thread_accum)
+    threads += (double) t.nmax * ((t.f ? 3 : 0) + (t.de ? 1 : 0) + (t.drho ? 1 : 0) +
+                                  (t.L ? 9 : 0) + (t.B ? 6 : 0) + (t.moments ? t.msize : 0)) *
+        sizeof(double);
   return Pair::memory_usage() + (double) nmax_art * 7 * sizeof(double) +
       (double) nmax_rk * (rk_msize + rk_csize + 2) * sizeof(double) +
       (double) nmax_rk_pairs * (2 * sizeof(double) + sizeof(int)) +
-      (double) nmax_rk_list * sizeof(bigint);
+      (double) nmax_rk_list * (sizeof(bigint) + sizeof(int)) + threads;
 }
 
 void *PairSPHSolid::extract(const char *name, int &dim)

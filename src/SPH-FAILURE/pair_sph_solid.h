@@ -127,20 +127,51 @@ class PairSPHSolid : public Pair {
   // the skin pairs
   double *rk_volume, *rk_invmass;
   double *rk_pair_kernel;
-  int *rk_pair_j;
+  int *rk_pair_j, *rk_pair_count;
   bigint *rk_pair_first;
   bigint nmax_rk_pairs;
   int nmax_rk_list;
   enum PairComm { COMM_FRAGMENT, COMM_RK_CORRECTION, COMM_RK_MOMENTS };
   int pair_comm;
+
+  // What the pair loops add to, per local and ghost atom: the forces, the
+  // rates of e and rho, the velocity gradient L, the correction matrix B
+  // and the CRKSPH moments.  One set is the real arrays; with threads (pair
+  // style sph/solid/omp), every thread but the first adds to its own set,
+  // which is summed into the real one after the loop: no two threads write
+  // the same memory, and the serial style runs the same loops.
+  struct Accum {
+    double **f = nullptr, *de = nullptr, *drho = nullptr, **L = nullptr, **B = nullptr,
+           **moments = nullptr;
+    bool tally = false;    // ev_tally the pair virial in this set
+  };
+  enum AccumPart : unsigned { ACC_F = 1u, ACC_DE = 2u, ACC_DRHO = 4u, ACC_L = 8u, ACC_B = 16u,
+                              ACC_MOMENTS = 32u };
+  int nthreads;    // 1; comm->nthreads for sph/solid/omp
+  struct ThreadAccum {
+    double **f = nullptr, *de = nullptr, *drho = nullptr, **L = nullptr, **B = nullptr,
+           **moments = nullptr;
+    int nmax = 0, msize = 0;
+  };
+  std::vector<ThreadAccum> thread_accum;
+  Accum shared_accum() const;
+  // run body(acc, iifrom, iito) over the list entries, on nthreads threads
+  // with the parts of `parts` summed after the loop, or on one
+  template <class Body> void run_loops(unsigned parts, Body body);
+  void grow_thread_accum(unsigned parts);
+
   template <class Shape, int NEWTON, int DIM> void rk_corrections(const Shape &shape);
-  template <class Shape, int NEWTON, int TENSILE, int DIM> void eval_crk(const Shape &shape);
+  template <class Shape, int NEWTON, int DIM>
+  void rk_moments_loop(const Shape &shape, const Accum &acc, int iifrom, int iito);
+  template <class Shape, int NEWTON, int TENSILE, int DIM>
+  void eval_crk(const Shape &shape, const Accum &acc, int iifrom, int iito);
   template <class Shape, int NEWTON> void eval_crk_dispatch(const Shape &shape);
 
   void allocate();
-  template <class Shape, int NEWTON> void eval_forces(const Shape &shape);
+  template <class Shape, int NEWTON>
+  void eval_forces(const Shape &shape, const Accum &acc, int iifrom, int iito);
   template <class Shape, int NEWTON, int TENSILE, int CORRECTION, int DIM>
-  void eval_solid(const Shape &shape);
+  void eval_solid(const Shape &shape, const Accum &acc, int iifrom, int iito);
   template <class Shape, int NEWTON> void eval_solid_dispatch(const Shape &shape);
   template <int NEWTON> void dispatch();
   std::string resolve_file(const std::string &) const;

@@ -51,7 +51,7 @@ namespace SPHFailureLinks {
   // the state owned by fix sph/solid, or an ERROR naming the style that needs it
   inline SPHFailure::SolidState &solid_state(LAMMPS *lmp, const std::string &who)
   {
-    const auto fixes = lmp->modify->get_fix_by_style("^sph/solid$");
+    const auto fixes = lmp->modify->get_fix_by_style("^sph/solid");
     int dim = 0;
     void *state = fixes.empty() ? nullptr : fixes.front()->extract(kSolidState, dim);
     if (!state) lmp->error->all(FLERR, "{} requires fix sph/solid", who);

@@ -15,6 +15,7 @@
 #include "fix_sph_flaws.h"
 #include "fix_sph_solid.h"
 #include "pair_sph_solid.h"
+#include "pair_sph_solid_omp.h"
 #include "sph_mpi_check.h"
 
 #include "error.h"
@@ -51,6 +52,11 @@ namespace {
 Pair *pair_sph_solid_creator(LAMMPS *lmp)
 {
   return new PairSPHSolid(lmp);
+}
+
+Pair *pair_sph_solid_omp_creator(LAMMPS *lmp)
+{
+  return new PairSPHSolidOMP(lmp);
 }
 template <class T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg)
 {
@@ -132,6 +138,16 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/solid";
   plugin.info = "SPH solid time integration and per-atom state (SPH-FAILURE)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixSPHSolid>;
+  (*register_plugin)(&plugin, lmp);
+
+  // the OpenMP variant of the pair, selected by -sf omp / suffix omp (package
+  // omp N); fix sph/solid threads its loops itself under package omp, with no
+  // /omp variant, so that threaded and serial runs read each other's restart
+  // files (LAMMPS matches per-atom restart state by the exact fix style)
+  plugin.style = "pair";
+  plugin.name = "sph/solid/omp";
+  plugin.info = "SPH solid mechanics pair style, OpenMP threads (SPH-FAILURE)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_sph_solid_omp_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
