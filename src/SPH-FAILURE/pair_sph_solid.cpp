@@ -74,8 +74,8 @@ static void plugin_location_anchor() {}
 
 PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), eta_max(0.0), state(nullptr), nmax_art(0), artstress(nullptr), spacing(nullptr),
-    nmax_rk(0), rk_moments(nullptr), rk_corr(nullptr), rk_msize(0), rk_csize(0),
-    rk_volume(nullptr), rk_invmass(nullptr), rk_pair_kernel(nullptr), rk_pair_j(nullptr),
+    nmax_rk(0), rk_moments(nullptr), rk_node(nullptr), rk_msize(0), rk_csize(0), rk_nstride(0),
+    rk_pair_kernel(nullptr), rk_pair_j(nullptr),
     rk_pair_count(nullptr), rk_pair_first(nullptr), nmax_rk_pairs(0), nmax_rk_list(0),
     pair_comm(COMM_FRAGMENT), nthreads(1)
 {
@@ -118,9 +118,7 @@ PairSPHSolid::~PairSPHSolid()
   memory->destroy(artstress);
   memory->destroy(spacing);
   memory->destroy(rk_moments);
-  memory->destroy(rk_corr);
-  memory->destroy(rk_volume);
-  memory->destroy(rk_invmass);
+  memory->destroy(rk_node);
   memory->destroy(rk_pair_kernel);
   memory->destroy(rk_pair_j);
   memory->destroy(rk_pair_count);
@@ -411,7 +409,8 @@ void PairSPHSolid::init_style()
   solid_path = formulation == CRK || table.any_strength() || tensile_eps > 0.0 || corrected ||
       separate_every > 0 || cracks != CRACKS_NONE;
   rk_msize = domain->dimension == 3 ? RKMoments<3>::kSize : RKMoments<2>::kSize;
-  rk_csize = domain->dimension == 3 ? RKCorrection<3>::kSize : RKCorrection<2>::kSize;
+  rk_csize = domain->dimension == 3 ? RKPairForm<3>::kSize : RKPairForm<2>::kSize;
+  rk_nstride = domain->dimension == 3 ? node_stride<3>() : node_stride<2>();
 
   PairPhysics physics;
   physics.materials = &table;
@@ -591,8 +590,10 @@ int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
   if (pair_comm == COMM_RK_CORRECTION) {
     int m = 0;
-    for (int k = 0; k < n; k++)
-      for (int c = 0; c < rk_csize; c++) buf[m++] = rk_corr[list[k]][c];
+    for (int k = 0; k < n; k++) {
+      const double *corr = rk_node + (bigint) list[k] * rk_nstride + kNodeCorr;
+      for (int c = 0; c < rk_csize; c++) buf[m++] = corr[c];
+    }
     return m;
   }
   const double *fragment = state->fragment;
@@ -604,8 +605,10 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 {
   if (pair_comm == COMM_RK_CORRECTION) {
     int m = 0;
-    for (int i = first; i < first + n; i++)
-      for (int c = 0; c < rk_csize; c++) rk_corr[i][c] = buf[m++];
+    for (int i = first; i < first + n; i++) {
+      double *corr = rk_node + (bigint) i * rk_nstride + kNodeCorr;
+      for (int c = 0; c < rk_csize; c++) corr[c] = buf[m++];
+    }
     return;
   }
   double *fragment = state->fragment;
@@ -1151,13 +1154,9 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
   if (atom->nmax > nmax_rk) {
     nmax_rk = atom->nmax;
     memory->destroy(rk_moments);
-    memory->destroy(rk_corr);
+    memory->destroy(rk_node);
     memory->create(rk_moments, nmax_rk, rk_msize, "pair:rk_moments");
-    memory->create(rk_corr, nmax_rk, rk_csize, "pair:rk_corr");
-    memory->destroy(rk_volume);
-    memory->destroy(rk_invmass);
-    memory->create(rk_volume, nmax_rk, "pair:rk_volume");
-    memory->create(rk_invmass, nmax_rk, "pair:rk_invmass");
+    memory->create(rk_node, (bigint) nmax_rk * rk_nstride, "pair:rk_node");
   }
   {
     bigint npairs = 0;
@@ -1192,16 +1191,30 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
   const double origin[3] = {0.0, 0.0, 0.0};
   auto hpow = [](double invh) { return DIM == 3 ? invh * invh * invh : invh * invh; };
 
+  double **vest = state->vest;
+  double **sig = state->sigma;
+  const double *cs = state->soundspeed;
+  constexpr int stride = node_stride<DIM>();
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+#endif
   for (int i = 0; i < nall; i++) {
     for (int c = 0; c < rk_msize; c++) rk_moments[i][c] = 0.0;
     const double mi = rmass ? rmass[i] : mass[type[i]];
-    rk_volume[i] = mi / rho[i];
-    rk_invmass[i] = 1.0 / mi;
-  }
-  const double *vol = rk_volume;
-  for (int i = 0; i < nlocal; i++) {
-    if (t2m[type[i]] < 0) continue;
-    Moments::add(rk_moments[i], vol[i], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0), 0.0);
+    double *p = rk_node + (bigint) i * stride;
+    for (int a = 0; a < 3; a++) {
+      p[kNodeX + a] = x[i][a];
+      p[kNodeV + a] = vest[i][a];
+    }
+    p[kNodeH] = h[i];
+    p[kNodeRho] = rho[i];
+    p[kNodeCs] = cs[i];
+    p[kNodeVol] = mi / rho[i];
+    p[kNodeInvMass] = 1.0 / mi;
+    for (int k = 0; k < 6; k++) p[kNodeSig + k] = sig[i][k];
+    if (i < nlocal && t2m[type[i]] >= 0)
+      Moments::add(rk_moments[i], p[kNodeVol], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0),
+                   0.0);
   }
 
   // every list entry has the slots of all its neighbours, from which the
@@ -1228,7 +1241,7 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     if (t2m[type[i]] < 0) continue;
     double c[RKCorrection<DIM>::kSize];
     RKCorrection<DIM>::from_moments(rk_moments[i], c);
-    RKPairForm<DIM>::from_correction(c, rk_corr[i]);
+    RKPairForm<DIM>::from_correction(c, rk_node + (bigint) i * stride + kNodeCorr);
   }
   pair_comm = COMM_RK_CORRECTION;
   comm->forward_comm(this, rk_csize);
@@ -1250,7 +1263,8 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
   const double sigma_d = Shape::sigma(DIM);
   const double eta2 = Shape::eta_max * Shape::eta_max;
   auto hpow = [](double invh) { return DIM == 3 ? invh * invh * invh : invh * invh; };
-  const double *vol = rk_volume;
+  constexpr int stride = node_stride<DIM>();
+  const double *node = rk_node;
   double **moments = acc.moments;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
@@ -1264,42 +1278,56 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
     if (t2m[type[i]] < 0) continue;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const double *xi = x[i];
-    const double hi = h[i];
-    // the kernel of every pair first, in a loop without branches whose
-    // iterations are independent: the square root, divisions and kernel
-    // polynomials of several pairs are then in flight at once.  Every pair is
-    // written at the next free slot, which only the interacting ones keep.
+    const double *pi = node + (bigint) i * stride;
+    const double *xi = pi + kNodeX;
+    const double hi = pi[kNodeH];
+    // the pairs inside the kernel's support first (a loop without branches
+    // that writes every neighbour at the next free slot, which only the
+    // interacting ones keep), then their kernel in a second loop whose
+    // iterations are independent: the square root, division and kernel
+    // polynomials of several pairs are then in flight at once, and no
+    // kernel is evaluated for the pairs of the skin
     bigint npair = first;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+      const double *pj = node + (bigint) j * stride;
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) {
-        const double da = xi[a] - x[j][a];
+        const double da = xi[a] - pj[kNodeX + a];
         rsq += da * da;
       }
-      const double hij = 0.5 * (hi + h[j]);
-      const double invh = 1.0 / hij;
-      const double r = std::sqrt(rsq);
-      const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
-      const double norm = sigma_d * hpow(invh);
+      const double hij = 0.5 * (hi + pj[kNodeH]);
       const bool inside = rsq < eta2 * hij * hij && t2m[type[j]] >= 0;
       pair_j[npair] = j;
-      pair_kernel[2 * npair] = norm * shape.f(r * invh);
-      pair_kernel[2 * npair + 1] = norm * invh * shape.df(r * invh) * inv_r;
+      pair_kernel[2 * npair] = rsq;
       npair += inside ? 1 : 0;
     }
+    for (bigint k = first; k < npair; k++) {
+      const int j = pair_j[k];
+      const double rsq = pair_kernel[2 * k];
+      const double hij = 0.5 * (hi + node[(bigint) j * stride + kNodeH]);
+      // one division for 1/h and 1/r: 1/(h r), with r = h for coincident nodes
+      const double r = std::sqrt(rsq);
+      const double rr = r > 0.0 ? r : hij;
+      const double inv_hr = 1.0 / (hij * rr);
+      const double invh = rr * inv_hr;
+      const double inv_r = r > 0.0 ? hij * inv_hr : 0.0;
+      const double norm = sigma_d * hpow(invh);
+      pair_kernel[2 * k] = norm * shape.f(r * invh);
+      pair_kernel[2 * k + 1] = norm * invh * shape.df(r * invh) * inv_r;
+    }
     rk_pair_count[ii] = static_cast<int>(npair - first);
-    const double Vi = vol[i];
+    const double Vi = pi[kNodeVol];
     double *mi = moments[i];
     for (bigint k = first; k < npair; k++) {
       const int j = pair_j[k];
       // atoms of different fragments meet only in contact, outside the moments
       if (frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) continue;
       if (crack_active && crack_cut(i, j, x[i], x[j])) continue;
+      const double *pj = node + (bigint) j * stride;
       double d[3];
-      for (int a = 0; a < DIM; a++) d[a] = xi[a] - x[j][a];
-      Moments::add_pair(mi, (NEWTON || j < nlocal) ? moments[j] : nullptr, vol[j], Vi, d,
+      for (int a = 0; a < DIM; a++) d[a] = xi[a] - pj[kNodeX + a];
+      Moments::add_pair(mi, (NEWTON || j < nlocal) ? moments[j] : nullptr, pj[kNodeVol], Vi, d,
                         pair_kernel[2 * k], pair_kernel[2 * k + 1]);
     }
   }
@@ -1337,17 +1365,19 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
   const int inum = list->inum;
   const int *ilist = list->ilist;
 
-  const double *vol = rk_volume, *invmass = rk_invmass;
+  constexpr int stride = node_stride<DIM>();
   const double *pair_kernel = rk_pair_kernel;
   const int *pair_j = rk_pair_j;
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     if (t2m[type[i]] < 0) continue;
-    const double rhoi = rho[i], Vi = vol[i], inv_mi = invmass[i], ci = cs[i], hi = h[i];
-    const double *xi = x[i];
-    const double *vi = vest[i];
-    const double *si = sig[i];
-    const double *corri = rk_corr[i];
+    const double *pi = rk_node + (bigint) i * stride;
+    const double rhoi = pi[kNodeRho], Vi = pi[kNodeVol], inv_mi = pi[kNodeInvMass],
+                 ci = pi[kNodeCs], hi = pi[kNodeH];
+    const double *xi = pi + kNodeX;
+    const double *vi = pi + kNodeV;
+    const double *si = pi + kNodeSig;
+    const double *corri = pi + kNodeCorr;
     double fi[3] = {0.0, 0.0, 0.0};
     double Li[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double dei = 0.0, divi_contact = 0.0;
@@ -1356,20 +1386,22 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
       // the interacting pairs of the moments pass
       const double W = pair_kernel[2 * k], gw = pair_kernel[2 * k + 1];
       const int j = pair_j[k];
+      const double *pj = rk_node + (bigint) j * stride;
       double d[3] = {0.0, 0.0, 0.0}, dv[3] = {0.0, 0.0, 0.0};
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) {
-        d[a] = xi[a] - x[j][a];
+        d[a] = xi[a] - pj[kNodeX + a];
         rsq += d[a] * d[a];
       }
       if (rsq == 0.0) continue;
-      const double hij = 0.5 * (hi + h[j]);
+      const double hij = 0.5 * (hi + pj[kNodeH]);
       double vdotr = 0.0;
       for (int a = 0; a < DIM; a++) {
-        dv[a] = vi[a] - vest[j][a];
+        dv[a] = vi[a] - pj[kNodeV + a];
         vdotr += dv[a] * d[a];
       }
-      const double rhoj = rho[j], Vj = vol[j], inv_mj = invmass[j];
+      const double rhoj = pj[kNodeRho], Vj = pj[kNodeVol], inv_mj = pj[kNodeInvMass],
+                   cj = pj[kNodeCs];
       const double VV = Vi * Vj;
       const bool own_j = NEWTON || j < nlocal;
       double g[3] = {0.0, 0.0, 0.0}, G[3] = {0.0, 0.0, 0.0}, fij[3] = {0.0, 0.0, 0.0};
@@ -1379,7 +1411,7 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
           (crack_active && crack_cut(i, j, x[i], x[j]))) {
         // compressive contact of two fragments (or across a crack), plain kernel gradient
         const double visc =
-            monaghan_viscosity(a_visc, b_visc, hij, vdotr, rsq, ci, cs[j], rhoi, rho[j]);
+            monaghan_viscosity(a_visc, b_visc, hij, vdotr, rsq, ci, cj, rhoi, rhoj);
         const double Q = rhoi * rhoj * visc;
         const double pi_c = MAX(pres[i], 0.0), pj_c = MAX(pres[j], 0.0);
         double vG = 0.0;
@@ -1400,7 +1432,7 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
         double gi[3], gj[3], dn[3];
         for (int a = 0; a < DIM; a++) dn[a] = -d[a];
         PairForm::gradient(corri, d, W, gw, gi);          // grad_i W^R_ij
-        PairForm::gradient(rk_corr[j], dn, W, gw, gj);    // grad_j W^R_ji
+        PairForm::gradient(pj + kNodeCorr, dn, W, gw, gj);    // grad_j W^R_ji
         for (int a = 0; a < DIM; a++) G[a] = gi[a] - gj[a];
 
         // viscous pressure, with the velocities reconstructed to the midpoint
@@ -1439,12 +1471,12 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
           for (int a = 0; a < DIM; a++) vdotr_q += (dv[a] - phi * (Lxi[a] + Lxj[a])) * d[a];
         }
         const double visc =
-            monaghan_viscosity(a_visc, b_visc, hij, vdotr_q, rsq, ci, cs[j], rhoi, rhoj);
+            monaghan_viscosity(a_visc, b_visc, hij, vdotr_q, rsq, ci, cj, rhoi, rhoj);
         const double Q = rhoi * rhoj * visc;
 
         // stresses (plus the artificial stress) acting through G
         double Ti[6], Tj[6];
-        const double *sj = sig[j];
+        const double *sj = pj + kNodeSig;
         for (int k = 0; k < 6; k++) {
           Ti[k] = si[k];
           Tj[k] = sj[k];
@@ -1478,7 +1510,7 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
               sG += Ti[k] * gi[b] - Tj[k] * gj[b];
               if (TENSILE) {
                 tvi += (Ti[k] - si[k]) * dv[b];
-                tvj += (Tj[k] - sig[j][k]) * dv[b];
+                tvj += (Tj[k] - sj[k]) * dv[b];
               }
             }
             fij[a] = VV * sG;
@@ -1536,7 +1568,7 @@ double PairSPHSolid::memory_usage()
                                   (t.L ? 9 : 0) + (t.B ? 6 : 0) + (t.moments ? t.msize : 0)) *
         sizeof(double);
   return Pair::memory_usage() + (double) nmax_art * 7 * sizeof(double) +
-      (double) nmax_rk * (rk_msize + rk_csize + 2) * sizeof(double) +
+      (double) nmax_rk * (rk_msize + rk_nstride) * sizeof(double) +
       (double) nmax_rk_pairs * (2 * sizeof(double) + sizeof(int)) +
       (double) nmax_rk_list * (sizeof(bigint) + sizeof(int)) + threads;
 }

@@ -17,6 +17,7 @@ PairStyle(sph/solid,PairSPHSolid);
 #include "sph_crack.h"
 
 #include "sph_material_table.h"
+#include "sph_rk.h"
 
 #include <string>
 #include <vector>
@@ -112,20 +113,28 @@ class PairSPHSolid : public Pair {
   void artificial_stress_all();
   void refresh_fragments();
 
-  // CRKSPH: kernel moments (summed, then reverse-communicated) and the
-  // linear corrections of local and ghost atoms in the pair-loop form
-  // RKPairForm (forward-communicated)
+  // CRKSPH: kernel moments (summed, then reverse-communicated), and per node
+  // (local and ghost) one contiguous record of what the pair passes read of
+  // the node j of a pair: position, velocity, h, rho, c, volume m/rho, 1/m,
+  // sigma and the linear correction in the pair-loop form RKPairForm
+  // (computed for the local nodes, forward-communicated to the ghosts).  One
+  // record is a few cache lines instead of one line in each of a dozen arrays.
+  // The pairs that interact (inside the kernel support, no NULL type) are
+  // compacted out of the neighbour list by the moments pass for the force
+  // pass of the same step: neighbour index j, W_ij and (dW/dr)/r, the pairs
+  // of list entry ii at [rk_pair_first[ii], + rk_pair_count[ii]).  No
+  // division, square root or kernel evaluation is done twice per pair, and
+  // no kernel is evaluated for the pairs of the skin
   int nmax_rk;
-  double **rk_moments, **rk_corr;
-  int rk_msize, rk_csize;    // values per atom for the run's dimension
-  // volume m/rho and 1/m of local and ghost atoms, and the pairs that
-  // interact (inside the kernel support, no NULL type), compacted out of the
-  // neighbour list by the moments pass for the force pass of the same step:
-  // neighbour index j, W_ij and (dW/dr)/r, the pairs of list entry ii at
-  // [rk_pair_first[ii], rk_pair_first[ii + 1]).  No division, square root or
-  // kernel evaluation is done twice per pair, and neither pass branches on
-  // the skin pairs
-  double *rk_volume, *rk_invmass;
+  double **rk_moments;
+  double *rk_node;
+  int rk_msize, rk_csize, rk_nstride;    // values per atom for the run's dimension
+  static constexpr int kNodeX = 0, kNodeV = 3, kNodeH = 6, kNodeRho = 7, kNodeCs = 8,
+                       kNodeVol = 9, kNodeInvMass = 10, kNodeSig = 11, kNodeCorr = 17;
+  template <int DIM> static constexpr int node_stride()
+  {
+    return kNodeCorr + SPHFailure::RKPairForm<DIM>::kSize;
+  }
   double *rk_pair_kernel;
   int *rk_pair_j, *rk_pair_count;
   bigint *rk_pair_first;

@@ -43,9 +43,22 @@ template <int D> bool RKCorrection<D>::from_moments(const double *m, double *c)
     m1[a] = m[M::kM1 + a];
     for (int b = a; b < D; b++) m2[kSym6[a][b]] = m[M::kM2 + RKLayout<D>::sym(a, b)];
   }
-  double eig[3];
-  tensor::eigenvalues(m2, eig);    // descending; in 2-D the third is the empty zz
-  const double iso = (eig[0] > 0.0) ? eig[D - 1] / eig[0] : 0.0;
+  // lambda_min / lambda_max >= det / |m2|_F^D (lambda_max <= |m2|_F and the
+  // other eigenvalues are at most lambda_max), so the eigenvalues are needed
+  // only where that bound is below the threshold of the full correction
+  // (isotropic neighbourhoods give 1/2 in 2-D and 0.19 in 3-D)
+  const double frob2 = m2[0] * m2[0] + m2[1] * m2[1] + m2[2] * m2[2] +
+      2.0 * (m2[3] * m2[3] + m2[4] * m2[4] + m2[5] * m2[5]);
+  const double det = D == 2 ? m2[0] * m2[1] - m2[3] * m2[3]
+                            : m2[0] * (m2[1] * m2[2] - m2[5] * m2[5]) -
+          m2[3] * (m2[3] * m2[2] - m2[5] * m2[4]) + m2[4] * (m2[3] * m2[5] - m2[1] * m2[4]);
+  const double frob_d = D == 2 ? frob2 : frob2 * std::sqrt(frob2);
+  double iso = 1.0;
+  if (!(det >= kIsotropyLinear * frob_d)) {
+    double eig[3];
+    tensor::eigenvalues(m2, eig);    // descending; in 2-D the third is the empty zz
+    iso = (eig[0] > 0.0) ? eig[D - 1] / eig[0] : 0.0;
+  }
   const double w = std::min(1.0, std::max(0.0, (iso - kIsotropyZeroth) /
                                                    (kIsotropyLinear - kIsotropyZeroth)));
   tensor::Mat3 inv3;
