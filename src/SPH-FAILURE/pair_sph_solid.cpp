@@ -1194,6 +1194,7 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
   double **vest = state->vest;
   double **sig = state->sigma;
   const double *cs = state->soundspeed;
+  double **Llast = limiter ? state->vgrad_last : nullptr;
   constexpr int stride = node_stride<DIM>();
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
@@ -1212,6 +1213,12 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     p[kNodeVol] = mi / rho[i];
     p[kNodeInvMass] = 1.0 / mi;
     for (int k = 0; k < 6; k++) p[kNodeSig + k] = sig[i][k];
+    if (DIM == 3 && Llast) {
+      double *q = p + node_last<DIM>();
+      for (int a = 0; a < DIM; a++)
+        for (int b = a; b < DIM; b++)
+          *q++ = a == b ? Llast[i][4 * a] : Llast[i][3 * a + b] + Llast[i][3 * b + a];
+    }
     if (i < nlocal && t2m[type[i]] >= 0)
       Moments::add(rk_moments[i], p[kNodeVol], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0),
                    0.0);
@@ -1438,16 +1445,32 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
         // viscous pressure, with the velocities reconstructed to the midpoint
         double vdotr_q = vdotr;
         if (Llast && vdotr < 0.0) {
-          const double *Lai = Llast[i], *Laj = Llast[j];
-          double Lxi[3] = {0.0, 0.0, 0.0}, Lxj[3] = {0.0, 0.0, 0.0};
+          // the velocity differences of each node to the midpoint along x_ij,
+          // g = (x_ij / 2) . L . (x_ij / 2)
           double gradi = 0.0, gradj = 0.0;
-          for (int a = 0; a < DIM; a++) {
-            for (int b = 0; b < DIM; b++) {
-              Lxi[a] += Lai[3 * a + b] * 0.5 * d[b];
-              Lxj[a] += Laj[3 * a + b] * 0.5 * d[b];
+          if constexpr (DIM == 3) {
+            // from the quadratic form of L in the node record
+            const double *qi = pi + node_last<DIM>(), *qj = pj + node_last<DIM>();
+            int k = 0;
+            for (int a = 0; a < DIM; a++)
+              for (int b = a; b < DIM; b++, k++) {
+                const double dd = d[a] * d[b];
+                gradi += qi[k] * dd;
+                gradj += qj[k] * dd;
+              }
+            gradi *= 0.25;
+            gradj *= 0.25;
+          } else {
+            const double *Lai = Llast[i], *Laj = Llast[j];
+            for (int a = 0; a < DIM; a++) {
+              double Lxi = 0.0, Lxj = 0.0;
+              for (int b = 0; b < DIM; b++) {
+                Lxi += Lai[3 * a + b] * 0.5 * d[b];
+                Lxj += Laj[3 * a + b] * 0.5 * d[b];
+              }
+              gradi += Lxi * 0.5 * d[a];
+              gradj += Lxj * 0.5 * d[a];
             }
-            gradi += Lxi[a] * 0.5 * d[a];
-            gradj += Lxj[a] * 0.5 * d[a];
           }
           // van Leer limiter of min(g_i/g_j, g_j/g_i): 0 for opposite signs,
           // else 4 r / (1 + r)^2 of r = g_i / g_j, which is 4 g_i g_j / (g_i + g_j)^2,
@@ -1467,8 +1490,8 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
             const double s = (spc - r) / (0.2 * spc), s2 = s * s;
             phi /= 1.0 + s2 * (1.0 + s2 * (0.5 + s2 / 6.0));
           }
-          vdotr_q = 0.0;
-          for (int a = 0; a < DIM; a++) vdotr_q += (dv[a] - phi * (Lxi[a] + Lxj[a])) * d[a];
+          // (v_ij - phi (L_i + L_j) x_ij / 2) . x_ij
+          vdotr_q = vdotr - 2.0 * phi * (gradi + gradj);
         }
         const double visc =
             monaghan_viscosity(a_visc, b_visc, hij, vdotr_q, rsq, ci, cj, rhoi, rhoj);

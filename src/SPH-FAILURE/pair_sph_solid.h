@@ -116,7 +116,8 @@ class PairSPHSolid : public Pair {
   // CRKSPH: kernel moments (summed, then reverse-communicated), and per node
   // (local and ghost) one contiguous record of what the pair passes read of
   // the node j of a pair: position, velocity, h, rho, c, volume m/rho, 1/m,
-  // sigma and the linear correction in the pair-loop form RKPairForm
+  // sigma, the linear correction in the pair-loop form RKPairForm and the
+  // last velocity gradient of the limiter
   // (computed for the local nodes, forward-communicated to the ghosts).  One
   // record is a few cache lines instead of one line in each of a dozen arrays.
   // The pairs that interact (inside the kernel support, no NULL type) are
@@ -131,9 +132,16 @@ class PairSPHSolid : public Pair {
   int rk_msize, rk_csize, rk_nstride;    // values per atom for the run's dimension
   static constexpr int kNodeX = 0, kNodeV = 3, kNodeH = 6, kNodeRho = 7, kNodeCs = 8,
                        kNodeVol = 9, kNodeInvMass = 10, kNodeSig = 11, kNodeCorr = 17;
-  template <int DIM> static constexpr int node_stride()
+  // then, in 3-D, the last step's velocity gradient L (limiter) as the
+  // quadratic form x.L.x: L_aa, and L_ab + L_ba for a < b (6 values; in 2-D
+  // the limiter reads L itself, whose 2-wide rows are faster there)
+  template <int DIM> static constexpr int node_last()
   {
     return kNodeCorr + SPHFailure::RKPairForm<DIM>::kSize;
+  }
+  template <int DIM> static constexpr int node_stride()
+  {
+    return node_last<DIM>() + (DIM == 3 ? 6 : 0);
   }
   double *rk_pair_kernel;
   int *rk_pair_j, *rk_pair_count;

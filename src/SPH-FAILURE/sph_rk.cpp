@@ -72,6 +72,7 @@ template <int D> bool RKCorrection<D>::from_moments(const double *m, double *c)
   const double A = 1.0 / (m0 + B.dot(m1));
   c[kA] = w * A + (1.0 - w) * A0;
   for (int a = 0; a < D; a++) c[kB + a] = w * B[a];
+  constexpr typename M::Tables t = M::tables();
   for (int g = 0; g < D; g++) {
     Eigen::Matrix<double, D, D> dM2;
     Vec dm1;
@@ -79,7 +80,7 @@ template <int D> bool RKCorrection<D>::from_moments(const double *m, double *c)
     M::gradients(m, g, dm1s, dm2s);
     for (int a = 0; a < D; a++) {
       dm1[a] = dm1s[a];
-      for (int b = 0; b < D; b++) dM2(a, b) = dm2s[RKLayout<D>::sym(a, b)];
+      for (int b = 0; b < D; b++) dM2(a, b) = dm2s[t.s2[a][b]];
     }
     const Vec dB = -inv * (dm1 + dM2 * B);
     for (int a = 0; a < D; a++) c[kGB + a * D + g] = w * dB[a];

@@ -115,30 +115,52 @@ template <int D> struct RKMoments {
     for (int k = kEven; k < kSize; k++) mj[k] -= Vi * t[k];
   }
 
+  // index of the component (a, b, c) of G2 in any order
+  static constexpr int g2_index(int a, int b, int c)
+  {
+    // sort (a, b, c)
+    if (c < b) {
+      const int t = b;
+      b = c;
+      c = t;
+    }
+    if (b < a) {
+      const int t = a;
+      a = b;
+      b = t;
+    }
+    if (c < b) {
+      const int t = b;
+      b = c;
+      c = t;
+    }
+    return sym3(a, b, c);
+  }
+  // the index tables of the gradients, evaluated at compile time
+  struct Tables {
+    int s2[3][3];       // RKLayout::sym(a, b)
+    int s3[3][3][3];    // g2_index(a, b, c)
+  };
+  static constexpr Tables tables()
+  {
+    Tables t{};
+    for (int a = 0; a < D; a++)
+      for (int b = 0; b < D; b++) {
+        t.s2[a][b] = RKLayout<D>::sym(a, b);
+        for (int c = 0; c < D; c++) t.s3[a][b][c] = g2_index(a, b, c);
+      }
+    return t;
+  }
+
   // d_g m1_a and d_g m2_ab (dm2 indexed by RKLayout::sym) from the sums
   static void gradients(const double *m, int g, double *dm1, double *dm2)
   {
-    for (int a = 0; a < D; a++) {
-      const int lo = a < g ? a : g, hi = a < g ? g : a;
-      dm1[a] = (a == g ? m[kM0] : 0.0) + m[kG1 + RKLayout<D>::sym(lo, hi)];
-    }
+    constexpr Tables t = tables();
+    for (int a = 0; a < D; a++) dm1[a] = (a == g ? m[kM0] : 0.0) + m[kG1 + t.s2[a][g]];
     for (int a = 0; a < D; a++)
-      for (int b = a; b < D; b++) {
-        // sort (a, b, g)
-        int s0 = a, s1 = b, s2 = g;
-        if (s2 < s1) {
-          const int t = s1;
-          s1 = s2;
-          s2 = t;
-        }
-        if (s1 < s0) {
-          const int t = s0;
-          s0 = s1;
-          s1 = t;
-        }
-        dm2[RKLayout<D>::sym(a, b)] = (a == g ? m[kM1 + b] : 0.0) + (b == g ? m[kM1 + a] : 0.0) +
-            m[kG2 + sym3(s0, s1, s2)];
-      }
+      for (int b = a; b < D; b++)
+        dm2[t.s2[a][b]] = (a == g ? m[kM1 + b] : 0.0) + (b == g ? m[kM1 + a] : 0.0) +
+            m[kG2 + t.s3[a][b][g]];
   }
 };
 
