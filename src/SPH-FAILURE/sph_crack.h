@@ -22,15 +22,21 @@ inline bool line_of_sight_blocked(const double *xi, const double *xj, const doub
 {
   const double sx = xj[0] - xi[0], sy = xj[1] - xi[1], sz = xj[2] - xi[2];
   const double r2 = sx * sx + sy * sy + sz * sz;
-  const double *end = points + 4 * n;
-  for (const double *p = points; p < end; p += 4) {
+  // every point tested, without branches (the compiler vectorises the loop;
+  // most segments are not blocked, so an early exit would rarely pay)
+  int blocked = 0;
+#if defined(_OPENMP)
+#pragma omp simd reduction(| : blocked)
+#endif
+  for (int k = 0; k < n; k++) {
+    const double *p = points + 4 * k;
     const double ax = p[0] - xi[0], ay = p[1] - xi[1], az = p[2] - xi[2];
     const double t = ax * sx + ay * sy + az * sz;
-    if (t <= 0.0 || t >= r2) continue;
-    // squared distance from the segment, times r2 (no division)
-    if ((ax * ax + ay * ay + az * az) * r2 - t * t < p[3] * r2) return true;
+    // inside the segment, and the squared distance from it, times r2 (no
+    // division), below (s_f / 2)^2
+    blocked |= (t > 0.0) & (t < r2) & ((ax * ax + ay * ay + az * az) * r2 - t * t < p[3] * r2);
   }
-  return false;
+  return blocked != 0;
 }
 
 // (s_f / 2)^2 of a failed node of volume m / rho in dimension dim
