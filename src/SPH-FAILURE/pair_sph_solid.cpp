@@ -1042,13 +1042,24 @@ void PairSPHSolid::eval_solid(const Shape &shape, const Accum &acc, int iifrom, 
             fn = std::pow(ratio, n_art);
           }
           const double *ai = art[i], *aj = art[j];
+          const double sA = inv_rhoij * fn;
+          // A = (R_i + R_j) f^n / (rho_i rho_j); its work A : (v_ij (x) x_ij) as
+          // the diagonal and off-diagonal sums, apart (independent additions
+          // instead of one chain of DIM^2)
+          double hdiag = 0.0, hoff = 0.0;
+          for (int a = 0; a < DIM; a++) {
+            const double A = (ai[a] + aj[a]) * sA;
+            T[a] += A;
+            hdiag += A * dv[a] * d[a];
+          }
           for (int a = 0; a < DIM; a++)
-            for (int b = 0; b < DIM; b++) {
+            for (int b = a + 1; b < DIM; b++) {
               const int k = kSym[a][b];
-              const double A = (ai[k] + aj[k]) * inv_rhoij * fn;
-              if (a <= b) T[k] += A;
-              heat -= A * dv[a] * d[b];
+              const double A = (ai[k] + aj[k]) * sA;
+              T[k] += A;
+              hoff += A * (dv[a] * d[b] + dv[b] * d[a]);
             }
+          heat -= hdiag + hoff;
         }
         const double mm = mi * mj * gw;
         for (int a = 0; a < DIM; a++) {
