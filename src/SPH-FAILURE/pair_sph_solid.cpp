@@ -823,7 +823,6 @@ void PairSPHSolid::eval_forces(const Shape &shape, const Accum &acc, int iifrom,
   const double a_visc = alpha, b_visc = beta;
   const int *t2m = table.type_map();
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -953,7 +952,6 @@ void PairSPHSolid::eval_solid(const Shape &shape, const Accum &acc, int iifrom, 
   const int n_int = (n_art == std::floor(n_art) && n_art <= 16.0) ? static_cast<int>(n_art) : 0;
   const int *t2m = table.type_map();
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -1195,10 +1193,8 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
   const int nall = nlocal + atom->nghost;
   const double *rho = state->rho;
   const double *h = state->hsml;
-  const double *frag = (separate_every > 0) ? state->fragment : nullptr;
   const int *t2m = table.type_map();
   const double sigma_d = Shape::sigma(DIM);
-  const double eta2 = Shape::eta_max * Shape::eta_max;
   const double origin[3] = {0.0, 0.0, 0.0};
   auto hpow = [](double invh) { return DIM == 3 ? invh * invh * invh : invh * invh; };
 
@@ -1275,7 +1271,6 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
   double **x = atom->x;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const double *h = state->hsml;
   const double *frag = (separate_every > 0) ? state->fragment : nullptr;
   const int *t2m = table.type_map();
   const double sigma_d = Shape::sigma(DIM);
@@ -1360,12 +1355,7 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
   double **f = acc.f;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const double *rho = state->rho;
-  const double *cs = state->soundspeed;
-  const double *h = state->hsml;
   const double *pres = state->pressure;
-  double **vest = state->vest;
-  double **sig = state->sigma;
   double **Llast = limiter ? state->vgrad_last : nullptr;
   double **art = artstress;
   const double *dp = spacing;
@@ -1380,7 +1370,6 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
   auto hpow = [](double invh) { return DIM == 3 ? invh * invh * invh : invh * invh; };
   const bool consistent = crk_consistent;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
 
   constexpr int stride = node_stride<DIM>();
