@@ -11,7 +11,7 @@ part is the difference of two rows measured in the same run:
     (a) strength   Mie-Grueneisen + Steinberg-Guinan (steel_304), nothing else
     (b) +tensile   + pair keyword tensile 0.3 4
     (c) +damage    + fix sph/flaws + fix sph/damage convert 1 2 strain
-                   pseudoplastic growth count (pair cracks auto = visibility)
+                   pseudoplastic growth count radius support (pair cracks auto = visibility)
     (d) chain      + compute sph/fragment/atom damaged_types 2 link 1.0 and
                    pair keyword separate frag 50: the tensile rod's chain
 

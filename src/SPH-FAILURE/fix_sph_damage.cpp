@@ -173,6 +173,14 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
         breed = true;
       else
         error->all(FLERR, "Fix {} keyword mode: expected convert or breed, got '{}'", style, val);
+    } else if (key == "radius") {
+      if (val == "support")
+        params.radius = SPHFailure::CrackRadius::SUPPORT;
+      else if (val == "spacing")
+        params.radius = SPHFailure::CrackRadius::SPACING;
+      else
+        error->all(FLERR, "Fix {} keyword radius: expected support or spacing, got '{}'", style,
+                   val);
     } else if (key == "activation") {
       if (val == "history")
         params.activation_history = true;
@@ -184,7 +192,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Unknown fix {} keyword '{}' (expected flaws, convert, mode, crack_speed, "
-                 "threshold, strain, effective, growth or activation)",
+                 "threshold, strain, effective, growth, radius or activation)",
                  style, key);
     }
     iarg += 2;
@@ -397,8 +405,13 @@ void FixSPHDamage::end_of_step()
     // flow (where the stress saturates at the yield stress) activates flaws
     // (in tension only: compressive flow, e.g. behind a shock, opens no cracks)
     if (pseudoplastic && sigma_t > 0.0) strain += core->eps_p[i];
+    // R_s of eq. 3; a breeding parent keeps the spacing of its original mass
+    double mass_i = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
+    if (breeds && state[i][kM0] > 0.0) mass_i = state[i][kM0];
+    const double radius = crack_radius(params.radius, kernel.support(core->hsml[i]),
+                                       mass_i / core->rho[i], domain->dimension);
     const DamageStepInfo info = law.step_strain(
-        strain, longitudinal_sound_speed(K, G, core->rho[i]), kernel.support(core->hsml[i]),
+        strain, longitudinal_sound_speed(K, G, core->rho[i]), radius,
         flawfix->strains(i), static_cast<std::size_t>(flawfix->count(i)), dt, core->damage[i],
         state[i][1]);
     state[i][0] = info.strain;

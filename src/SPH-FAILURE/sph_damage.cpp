@@ -67,6 +67,13 @@ std::size_t SPHFailure::count_activated_flaws(const double *flaws, std::size_t n
   return static_cast<std::size_t>(std::upper_bound(flaws, flaws + nflaws, eps) - flaws);
 }
 
+double SPHFailure::crack_radius(CrackRadius radius, double support, double volume, int dim)
+{
+  if (radius == CrackRadius::SUPPORT) return support;
+  if (!(volume > 0.0)) return 0.0;
+  return dim == 3 ? std::cbrt(volume) : (dim == 2 ? std::sqrt(volume) : volume);
+}
+
 double SPHFailure::damage_growth_rate(double c_l, double support_radius, std::size_t n_act,
                                       std::size_t n_tot, double crack_speed_factor,
                                       DamageGrowth growth)

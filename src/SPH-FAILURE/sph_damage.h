@@ -21,8 +21,11 @@
               current strain instead.
    growth     d(D^(1/3))/dt = (n_act / n_tot) c_g / R_s       (Owen 2005, eq. 3)
               c_g = crack_speed_factor * c_l (default 0.4),
-              c_l = sqrt((K + 4G/3) / rho), R_s = eta_max h the kernel
-              support radius, n_tot = the node's number of flaws.
+              c_l = sqrt((K + 4G/3) / rho), n_tot = the node's number of
+              flaws, and R_s the distance a crack crosses to fail the node:
+              SUPPORT: R_s = eta_max h, the kernel support radius (Owen
+              2005); SPACING: R_s = (m / rho)^(1/dim), the node spacing, so
+              that a crack passing from node to node advances at c_g.
    cap        D <= n_act / n_tot, and D in [0, 1].
    The weighting and cap by the activated FRACTION follow Spheral; the
    alternative (miluphcuda: rate times the NUMBER n_act) is not offered.
@@ -78,12 +81,17 @@ double longitudinal_sound_speed(double bulk, double shear, double rho);
 //   UNWEIGHTED: rate once n_act >= 1, D <= 1        (Owen 2005, eq. 3 as written)
 enum class DamageGrowth { FRACTION, COUNT, UNWEIGHTED };
 
+// R_s of eq. 3 (see the head of this file)
+enum class CrackRadius { SUPPORT, SPACING };
+
 struct DamageParams {
   double crack_speed_factor = 0.4;    // c_g / c_l (Owen 2005, eq. 3)
-  // COUNT: chosen from the tensile-rod rate scan (examples/tensile_rod/results)
-  DamageGrowth growth = DamageGrowth::COUNT;
+  // UNWEIGHTED with SPACING: chosen from the tensile-rod rate scan
+  // (examples/tensile_rod/results/growth_models.md)
+  DamageGrowth growth = DamageGrowth::UNWEIGHTED;
   bool effective_strain = true;       // eps = sigma_t / ((1 - D) E)
   bool activation_history = true;     // n_act from the largest strain so far
+  CrackRadius radius = CrackRadius::SPACING;
   // throws SPHInputError unless 0 < crack_speed_factor <= 1 (a crack
   // cannot outrun the longitudinal wave)
   void validate() const;
@@ -99,6 +107,10 @@ std::size_t count_activated_flaws(const double *flaws, std::size_t nflaws, doubl
 double damage_growth_rate(double c_l, double support_radius, std::size_t n_act,
                           std::size_t n_tot, double crack_speed_factor,
                           DamageGrowth growth = DamageGrowth::FRACTION);
+// R_s of eq. 3 for a node of kernel support radius 'support' and volume
+// m / rho ('volume'; an area in 2-D) in dimension dim (1, 2 or 3); 0 if the
+// volume is not positive with SPACING
+double crack_radius(CrackRadius radius, double support, double volume, int dim);
 // the largest damage n_act flaws allow: n_act / n_tot (0 if n_tot = 0)
 double damage_cap(std::size_t n_act, std::size_t n_tot,
                   DamageGrowth growth = DamageGrowth::FRACTION);

@@ -251,6 +251,23 @@ TEST(DamageGrowth, RateAndCapOfEachGrowthLaw)
   EXPECT_NEAR(damage, 1.0, 1e-12);
 }
 
+// R_s of eq. 3: the kernel support of Owen (2005), or the node spacing
+TEST(DamageGrowth, CrackRadius)
+{
+  EXPECT_EQ(crack_radius(CrackRadius::SUPPORT, 2.6e-3, 1e-6, 2), 2.6e-3);
+  EXPECT_EQ(crack_radius(CrackRadius::SUPPORT, 2.6e-3, 0.0, 3), 2.6e-3);
+  EXPECT_DOUBLE_EQ(crack_radius(CrackRadius::SPACING, 2.6e-3, 1e-6, 2), 1e-3);    // area dx^2
+  EXPECT_DOUBLE_EQ(crack_radius(CrackRadius::SPACING, 2.6e-3, 8e-9, 3), 2e-3);    // volume dx^3
+  EXPECT_DOUBLE_EQ(crack_radius(CrackRadius::SPACING, 2.6e-3, 3e-3, 1), 3e-3);    // length dx
+  EXPECT_EQ(crack_radius(CrackRadius::SPACING, 2.6e-3, 0.0, 2), 0.0);
+  EXPECT_EQ(crack_radius(CrackRadius::SPACING, 2.6e-3, -1.0, 3), 0.0);
+  // no radius, no growth
+  EXPECT_EQ(damage_growth_rate(5000.0, crack_radius(CrackRadius::SPACING, 1.0, 0.0, 2), 1, 1, 0.4),
+            0.0);
+  EXPECT_EQ(DamageParams().radius, CrackRadius::SPACING);
+  EXPECT_EQ(DamageParams().growth, DamageGrowth::UNWEIGHTED);
+}
+
 TEST(DamageGrowth, AdvanceIsExactForConstantRate)
 {
   // D^(1/3) grows linearly: from 0, D(dt) = (rate dt)^3

@@ -49,7 +49,10 @@ pair_coeff * * steinberg1996.sphmat steel_304 steel_304
 fix sph all sph/solid h $(1.3*v_dx) cfl 0.25
 fix 2d all enforce2d
 fix flaws all sph/flaws seed 4242
-fix dmg all sph/damage flaws flaws convert 1 2 strain pseudoplastic mode {mode}
+# growth count: nodes hold a partial damage 0 < D < 1 for long (a node fails at its
+# strongest flaw), so the run ends with many parents still breeding
+fix dmg all sph/damage flaws flaws convert 1 2 strain pseudoplastic mode {mode} &
+    growth count radius support
 neighbor $(0.5*v_dx) bin
 neigh_modify every 1 delay 0 check yes
 compute st all sph/property/atom mass e damage

@@ -35,7 +35,7 @@ fix def all deform 1 x erate 100.0 remap v
 fix 2d all enforce2d
 # one node, one flaw: eps_1 = (1/(k V))^(1/m) = (1/(1e12 * 1e-6))^(1/2) = 1e-3
 fix flaws all sph/flaws seed 7 weibull 1.0e12 2.0
-fix dmg all sph/damage flaws flaws convert 1 2
+fix dmg all sph/damage flaws flaws convert 1 2{radius}
 compute st all sph/property/atom sigxx damage rho
 compute r all reduce max c_st[1] c_st[2] c_st[3] f_flaws[2] f_dmg[1]
 variable tp equal type[1]
@@ -47,8 +47,12 @@ run 1200
 """
 
 
-def test_single_node_damage_follows_closed_form(tmp_path):
-    th = run_lammps(SINGLE.format(data=DATA), str(tmp_path)).thermo[0]
+@pytest.mark.parametrize("radius", ["", "support", "spacing"])
+def test_single_node_damage_follows_closed_form(tmp_path, radius):
+    text = SINGLE.format(data=DATA, radius=f" radius {radius}" if radius else "")
+    if radius != "support":    # spacing (the default): 2.6 times faster, output every 2 steps
+        text = text.replace("thermo 5\n", "thermo 2\n")
+    th = run_lammps(text, str(tmp_path)).thermo[0]
     t, sxx, dmg, rho = th["Time"], th["c_r[1]"], th["c_r[2]"], th["c_r[3]"]
     flaw, strain, ntype = th["c_r[4]"][0], th["c_r[5]"], th["v_tp"]
     assert flaw == pytest.approx(1.0e-3, rel=1e-12)
@@ -64,9 +68,15 @@ def test_single_node_damage_follows_closed_form(tmp_path):
     # onset when the strain reaches the flaw
     t_on = np.interp(flaw, sig / young, t)
     c_l = math.sqrt((K + 4 * G / 3) / RHO0)
-    growth = 0.4 * c_l / (2.0 * 1.3e-3)    # c_g / R_s, R_s = eta_max h
-    t_fail = t_on + 1.0 / growth
     grown = (dmg > 0) & (dmg < 1)
+    if radius != "support":
+        # R_s = sqrt(m / rho), the node spacing (the default): 1 mm stretched by 0.1 %
+        r_s = np.mean(1.0e-3 * np.sqrt(RHO0 / rho[grown]))
+        assert r_s == pytest.approx(1.0e-3, rel=2e-3)
+    else:
+        r_s = 2.0 * 1.3e-3    # R_s = eta_max h, the kernel support
+    growth = 0.4 * c_l / r_s    # c_g / R_s
+    t_fail = t_on + 1.0 / growth
     assert grown.sum() >= 10
     assert t[grown].min() >= t_on - 2e-8
     expected = ((t[grown] - t_on) * growth) ** 3
@@ -277,6 +287,8 @@ BAD = BLOCK.replace("fix flaws all sph/flaws seed {seed} {flawopts}\n", "{extra}
      r"keyword crack_speed: expected a factor in \(0, 1\]"),
     ("fix f all sph/flaws seed 1\nfix d all sph/damage flaws f strain total\n",
      r"keyword strain: expected stress or pseudoplastic"),
+    ("fix f all sph/flaws seed 1\nfix d all sph/damage flaws f radius node\n",
+     r"keyword radius: expected support or spacing, got 'node'"),
     ("mass 2 1.0\nfix f all sph/flaws seed 1\nfix d all sph/damage flaws f convert 1 2\n",
      r"types 1 and 2 have different masses"),
 ])

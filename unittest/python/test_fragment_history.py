@@ -115,12 +115,15 @@ def test_blocks_stay_two_fragments_and_bounce(tmp_path, nprocs):
                      str(tmp_path / f"np{nprocs}"), nprocs=nprocs)
     check_bounce(run.thermo)
     final = load_final(tmp_path / f"np{nprocs}")
-    ids = set(final[:, 1])
-    assert len(ids) == 2 and 0 not in ids
-    # each block is one fragment named by its smallest atom ID
+    # the impact (rho c v above the yield stress) and its release waves fail a few
+    # nodes at their weakest flaws (fragment ID 0); the rest of each block is one
+    # fragment, named by the smallest atom ID it had when it was identified
+    intact = final[:, 1] > 0
+    assert set(final[intact, 1]) == {1, final[intact, 1].max()}
+    assert (~intact).sum() < 0.05 * len(final)
     left = final[:, 2] < final[:, 2].mean()
-    assert final[left, 1].min() == final[left, 1].max() == final[left, 0].min()
-    assert final[~left, 1].min() == final[~left, 1].max() == final[~left, 0].min()
+    assert final[left & intact, 1].min() == final[left & intact, 1].max() == final[left, 0].min()
+    assert final[~left & intact, 1].min() == final[~left & intact, 1].max() == final[~left, 0].min()
 
 
 def test_one_and_two_ranks_agree(tmp_path):
@@ -144,8 +147,9 @@ def test_without_history_the_blocks_weld(tmp_path):
     # joined as soon as they came within the link distance, before they touched
     first_one = np.argmax(frags == 1)
     assert gap[first_one] > 1.2 * DX
-    # and welded: the weld holds the left block back
-    assert th["v_vl"][-1] > -0.2 * V0
+    # and welded: the weld holds the left block back (a bounce, check_bounce,
+    # sends it back faster than 0.3 V0)
+    assert th["v_vl"][-1] > -0.3 * V0
 
 
 @pytest.mark.parametrize("via", ["restart", "data"])
@@ -201,7 +205,7 @@ def test_broken_rod_pushed_back_together_does_not_weld(tmp_path, nprocs):
         PUSH_BACK
     work = tmp_path / f"np{nprocs}"
     run = run_lammps(script, str(work), nprocs=nprocs,
-                     variables={"nx": 80, "v0": 10.0, "out": "rod", "setup_only": 1})
+                     variables={"nx": 80, "v0": 30.0, "out": "rod", "setup_only": 1})
     broken = np.loadtxt(work / "broken.dump", skiprows=9)
     pushed = np.loadtxt(work / "pushed.dump", skiprows=9)
     # the atoms that are left (the failed ones were deleted)

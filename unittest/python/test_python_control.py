@@ -400,8 +400,9 @@ def test_bad_keyword_and_missing_file_errors():
                 as ei:
             problems.tensile_rod(s, nx=10, strain="bogus")
         # the failing line of the example's input, before variable substitution
-        assert ei.value.command == ("fix dmg all sph/damage flaws flaws convert 1 2 strain ${strain} "
-                                    "growth ${growth} mode ${mode}")
+        assert ei.value.command == ("fix dmg body sph/damage flaws flaws convert 1 2 strain "
+                                    "${strain} growth ${growth} mode ${mode} activation "
+                                    "${activation} radius ${radius} crack_speed ${crack_speed}")
         assert ei.value.lammps_message.startswith("ERROR")
     with pytest.raises(FileNotFoundError, match="nosuch.sphmat"):
         problems.tensile_rod(None, matfile="nosuch.sphmat")
