@@ -171,7 +171,7 @@ def write_markdown(path, rows, summaries, distances, check_rows, note=None):
             for c in check_rows:
                 fh.write(f"| {c['tag']} | {'yes' if c['size_within_1.5_all_rates'] else 'no'} | "
                          f"{fmt(c['slope'], '.3f')} | {'yes' if c['slope_within_0.1'] else 'no'} | "
-                         f"{fmt(None if c['failed_at_100'] is None else 100 * c['failed_at_100'], '.1f')} % | "
+                         f"{fmt(None if c['failed_at_100'] is None else 100 * c['failed_at_100'], '.2f')} % | "
                          f"{c['major_pieces_at_10']} |\n")
 
 
