@@ -27,8 +27,8 @@
               2005); SPACING: R_s = (m / rho)^(1/dim), the node spacing, so
               that a crack passing from node to node advances at c_g.
    cap        D <= n_act / n_tot, and D in [0, 1].
-   The weighting and cap by the activated FRACTION follow Spheral; the
-   alternative (miluphcuda: rate times the NUMBER n_act) is not offered.
+   This is the FRACTION law (Spheral); COUNT and UNWEIGHTED (the
+   default) are below, at DamageGrowth.
    Eq. 3 of Owen (2005) itself has no weight: it is the limit n_act = n_tot.
    Damage never decreases.
 
@@ -127,7 +127,7 @@ struct DamageInput {
   double bulk = 0.0;                 // K
   double shear = 0.0;                // G
   double rho = 0.0;                  // mass density
-  double support_radius = 0.0;       // R_s = eta_max h
+  double support_radius = 0.0;       // R_s (crack_radius)
   const double *flaws = nullptr;     // the node's activation strains, ascending
   std::size_t nflaws = 0;
 };
