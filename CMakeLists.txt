@@ -19,6 +19,9 @@ option(SPHFAILURE_BUILD_TESTS "build the GoogleTest unit tests of the physics mo
 # -march=native: about 10 % faster pair loops (bench/README.md), but the plugin
 # then runs only on CPUs like the build machine's; off by default
 option(SPHFAILURE_NATIVE "compile for the build machine's CPU (-march=native)" OFF)
+# the pair loops in two variants, x86-64-v3 (AVX2, FMA) and baseline, chosen by the
+# CPU at load time (GCC 11 or later on x86-64; bench/README.md has the gain)
+option(SPHFAILURE_CLONES "pair loops also for AVX2/FMA, picked at load time" ON)
 set(LAMMPS_HEADER_DIR "" CACHE PATH "directory with the LAMMPS headers (pair.h, fix.h, ...)")
 set(LAMMPS_VERSION_STRING "" CACHE STRING
     "LAMMPS_VERSION of the target LAMMPS, e.g. '22 Jul 2025', when its headers do not say")
@@ -233,6 +236,9 @@ if(SPHFAILURE_OPENMP)
   else()
     message(STATUS "OpenMP: not found; the /omp styles stop with an error")
   endif()
+endif()
+if(NOT SPHFAILURE_CLONES)
+  target_compile_definitions(sphfailureplugin PRIVATE SPHFAILURE_NO_CLONES)
 endif()
 if(SPHFAILURE_NATIVE)
   target_compile_options(sphfailureplugin PRIVATE -march=native)

@@ -22,6 +22,18 @@ PairStyle(sph/solid,PairSPHSolid);
 #include <string>
 #include <vector>
 
+// The pair loops are compiled twice, for x86-64-v3 (AVX2 and FMA) and for the
+// baseline x86-64, and the dynamic loader picks the variant the CPU can run
+// (GCC function multiversioning; bench/README.md has the gain). Off with
+// -DSPHFAILURE_NO_CLONES, and not needed when the whole build already targets
+// AVX2 (-march=native on such a CPU).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11 && defined(__x86_64__) && \
+    !defined(__AVX2__) && !defined(SPHFAILURE_NO_CLONES)
+#define SPHFAILURE_PAIR_LOOP __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SPHFAILURE_PAIR_LOOP
+#endif
+
 namespace SPHFailure {
 class SolidState;
 }
@@ -179,16 +191,17 @@ class PairSPHSolid : public Pair {
 
   template <class Shape, int NEWTON, int DIM> void rk_corrections(const Shape &shape);
   template <class Shape, int NEWTON, int DIM>
-  void rk_moments_loop(const Shape &shape, const Accum &acc, int iifrom, int iito);
+  SPHFAILURE_PAIR_LOOP void rk_moments_loop(const Shape &shape, const Accum &acc, int iifrom,
+                                            int iito);
   template <class Shape, int NEWTON, int TENSILE, int DIM>
-  void eval_crk(const Shape &shape, const Accum &acc, int iifrom, int iito);
+  SPHFAILURE_PAIR_LOOP void eval_crk(const Shape &shape, const Accum &acc, int iifrom, int iito);
   template <class Shape, int NEWTON> void eval_crk_dispatch(const Shape &shape);
 
   void allocate();
   template <class Shape, int NEWTON>
-  void eval_forces(const Shape &shape, const Accum &acc, int iifrom, int iito);
+  SPHFAILURE_PAIR_LOOP void eval_forces(const Shape &shape, const Accum &acc, int iifrom, int iito);
   template <class Shape, int NEWTON, int TENSILE, int CORRECTION, int DIM>
-  void eval_solid(const Shape &shape, const Accum &acc, int iifrom, int iito);
+  SPHFAILURE_PAIR_LOOP void eval_solid(const Shape &shape, const Accum &acc, int iifrom, int iito);
   template <class Shape, int NEWTON> void eval_solid_dispatch(const Shape &shape);
   template <int NEWTON> void dispatch();
   std::string resolve_file(const std::string &) const;
