@@ -103,6 +103,7 @@ def analyse(out):
                 "slope_10_30": fit_slope([r for r, _ in low], [s for _, s in low]),
                 "seeds": {str(v): len(by_v[v]) for v in v0s},
             })
+    spread = seed_spread(rows)
     distances = []
     for (tag, nx, v0), curve in sorted(curves.items()):
         finer = curves.get((tag, 2 * nx, v0))
@@ -110,7 +111,38 @@ def analyse(out):
             dlin, dlog = validate.l1_distances(curve, finer)
             distances.append({"tag": tag, "v0": v0, "nx": nx, "nx_fine": 2 * nx,
                               "l1_linear": dlin, "l1_log": dlog})
-    return rows, summaries, distances
+    return rows, summaries, distances, spread
+
+
+def seed_spread(rows):
+    """per tag and resolution with more than one flaw seed: the spread of size / GK and
+    failed mass at each rate over the seeds, and each seed's slope over all rates"""
+    out = []
+    for tag in sorted({r["tag"] for r in rows}):
+        for nx in sorted({r["nx"] for r in rows if r["tag"] == tag}):
+            mine = [r for r in rows if r["tag"] == tag and r["nx"] == nx]
+            seeds = sorted({r["seed"] for r in mine})
+            if len(seeds) < 2:
+                continue
+            per_rate = []
+            for v in sorted({r["v0"] for r in mine}):
+                at = [r for r in mine if r["v0"] == v]
+                g = [r["size_gk"] for r in at if r["size_gk"]]
+                f = [r["failed"] for r in at]
+                per_rate.append({"v0": v, "seeds": len(at),
+                                 "size_gk_mean": float(np.mean(g)) if g else None,
+                                 "size_gk_min": min(g) if g else None,
+                                 "size_gk_max": max(g) if g else None,
+                                 "failed_min": min(f), "failed_max": max(f),
+                                 "major": [r["major"] for r in at]})
+            slopes = {}
+            for seed in seeds:
+                by_seed = sorted((r for r in mine if r["seed"] == seed), key=lambda r: r["v0"])
+                slopes[str(seed)] = fit_slope([r["strain_rate"] for r in by_seed],
+                                              [r["size_cm"] for r in by_seed])
+            out.append({"tag": tag, "nx": nx, "seeds": seeds, "per_rate": per_rate,
+                        "slope_per_seed": slopes})
+    return out
 
 
 def checks(summaries):
@@ -136,7 +168,7 @@ def fmt(v, spec=".2f"):
     return "-" if v is None else format(v, spec)
 
 
-def write_markdown(path, rows, summaries, distances, check_rows, note=None):
+def write_markdown(path, rows, summaries, distances, check_rows, note=None, spread=()):
     with open(path, "w") as fh:
         fh.write("# Tensile rod: fragment size against strain rate\n\n")
         if note:
@@ -158,6 +190,18 @@ def write_markdown(path, rows, summaries, distances, check_rows, note=None):
             fl = ", ".join(f"{v:g}: {100 * f:.0f} %" for v, f in zip(s["v0"], s["failed"]))
             fh.write(f"| {s['tag']} | {s['nx']} | {sz} | {fl} | {fmt(s['slope_all'], '.3f')} | "
                      f"{fmt(s['slope_10_30'], '.3f')} |\n")
+        for sp in spread:
+            fh.write(f"\n## Flaw-seed spread, {sp['tag']} {sp['nx']}x{sp['nx'] // 4} "
+                     f"(seeds {', '.join(str(x) for x in sp['seeds'])})\n\n"
+                     "| v0 (m/s) | seeds | size / GK mean | min - max | failed min - max | "
+                     "major pieces |\n|---|---|---|---|---|---|\n")
+            for q in sp["per_rate"]:
+                fh.write(f"| {q['v0']:g} | {q['seeds']} | {fmt(q['size_gk_mean'])} | "
+                         f"{fmt(q['size_gk_min'])} - {fmt(q['size_gk_max'])} | "
+                         f"{100 * q['failed_min']:.1f} - {100 * q['failed_max']:.1f} % | "
+                         f"{q['major']} |\n")
+            sl = ", ".join(f"{k}: {fmt(v, '.3f')}" for k, v in sp["slope_per_seed"].items())
+            fh.write(f"\nSlope over all rates, per seed: {sl}.\n")
         if distances:
             fh.write("\n## Convergence (seed 4242)\n\n| tag | v0 | resolutions | L1 linear | "
                      "L1 log |\n|---|---|---|---|---|\n")
@@ -212,7 +256,7 @@ def main(argv=None):
     ap.add_argument("--prefix", default="rate_scan", help="name of the result files")
     ap.add_argument("--note", default=None, help="a paragraph for the head of the table")
     args = ap.parse_args(argv)
-    rows, summaries, distances = analyse(args.out)
+    rows, summaries, distances, spread = analyse(args.out)
     if not rows:
         print(f"rate_scan.py: no runs rod_<nx>x<ny>_v<v0>*.final.dump in {args.out}",
               file=sys.stderr)
@@ -220,9 +264,10 @@ def main(argv=None):
     os.makedirs(args.results, exist_ok=True)
     check_rows = checks(summaries)
     base = os.path.join(args.results, args.prefix)
-    write_markdown(base + ".md", rows, summaries, distances, check_rows, args.note)
+    write_markdown(base + ".md", rows, summaries, distances, check_rows, args.note, spread)
     with open(base + ".json", "w") as fh:
         json.dump({"runs": rows, "summaries": summaries, "distances": distances,
+                   "seed_spread": spread,
                    "checks": check_rows, "grady_kipp_slope": GK_SLOPE}, fh, indent=2)
     plot(base + ".png", summaries)
     print(open(base + ".md").read())

@@ -105,3 +105,25 @@ def test_rate_scan_slope_names_and_targets():
     assert g["failed_below_20pc_at_100"] and g["2_to_5_major_at_10"]
     assert not (b["size_within_1.5_all_rates"] or b["slope_within_0.1"] or
                 b["failed_below_20pc_at_100"] or b["2_to_5_major_at_10"])
+
+
+def test_rate_scan_seed_spread():
+    scan = load_rate_scan()
+
+    def run(seed, v0, size, failed, nx=200):
+        return {"tag": "default", "nx": nx, "v0": v0, "seed": seed, "major": 3,
+                "strain_rate": scan.strain_rate(v0), "size_cm": size, "failed": failed,
+                "size_gk": size / 2.0}
+    # seed 1: size ~ rate^-0.5; seed 2: half that size at 100 m/s only
+    rows = [run(1, 10.0, 4.0, 0.1), run(1, 100.0, 4.0 / 10 ** 0.5, 0.2),
+            run(2, 10.0, 4.0, 0.3), run(2, 100.0, 2.0 / 10 ** 0.5, 0.4),
+            run(1, 10.0, 1.0, 0.5, nx=100)]    # one seed at 100: no spread
+    (sp,) = scan.seed_spread(rows)
+    assert sp["nx"] == 200 and sp["seeds"] == [1, 2]
+    q10, q100 = sp["per_rate"]
+    assert q10["size_gk_min"] == q10["size_gk_max"] == pytest.approx(2.0)
+    assert q100["size_gk_min"] == pytest.approx(1.0 / 10 ** 0.5)
+    assert q100["size_gk_max"] == pytest.approx(2.0 / 10 ** 0.5)
+    assert (q100["failed_min"], q100["failed_max"]) == (0.2, 0.4)
+    assert sp["slope_per_seed"]["1"] == pytest.approx(-0.5)
+    assert sp["slope_per_seed"]["2"] == pytest.approx(-0.5 - np.log10(2.0))
