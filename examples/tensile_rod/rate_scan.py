@@ -116,7 +116,7 @@ def analyse(out):
 
 def seed_spread(rows):
     """per tag and resolution with more than one flaw seed: the spread of size / GK and
-    failed mass at each rate over the seeds, and each seed's slope over all rates"""
+    failed mass at each rate over those flaw seeds, and each one's slope over all rates"""
     out = []
     for tag in sorted({r["tag"] for r in rows}):
         for nx in sorted({r["nx"] for r in rows if r["tag"] == tag}):
