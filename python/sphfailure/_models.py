@@ -15,13 +15,13 @@ import json
 import os
 
 __all__ = ["MaterialFileError", "library_path", "kernel_names", "kernel_eta_max",
-           "fragment_default_threshold", "fragment_cdf_default", "fragment_columns", "read_material_file_json",
+           "fragment_default_threshold", "crack_block_radius", "fragment_cdf_default", "fragment_columns", "read_material_file_json",
            "parse_material_text_json"]
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 _LIBNAME = "libsphfailure_models.so"
 #: the interface version this module was written for (sphf_capi_version)
-_CAPI_VERSION = 1
+_CAPI_VERSION = 2
 
 
 class MaterialFileError(ValueError):
@@ -44,11 +44,15 @@ def _lib():
     # strings made by the library are taken as void pointers: they go back to sphf_free
     out = ctypes.POINTER(ctypes.c_void_p)
     lib.sphf_capi_version.restype = ctypes.c_int
+    version = lib.sphf_capi_version()
+    if version != _CAPI_VERSION:
+        raise ImportError(f"{path}: C API version {version}, this module expects {_CAPI_VERSION}")
     lib.sphf_kernel_names.restype = ctypes.c_char_p
     lib.sphf_kernel_eta_max.argtypes = [ctypes.c_char_p, ctypes.c_int,
                                         ctypes.POINTER(ctypes.c_double), out]
     lib.sphf_kernel_eta_max.restype = ctypes.c_int
     lib.sphf_fragment_default_threshold.restype = ctypes.c_double
+    lib.sphf_crack_block_radius.restype = ctypes.c_double
     lib.sphf_fragment_cdf_default.argtypes = [ctypes.POINTER(ctypes.c_int),
                                               ctypes.POINTER(ctypes.c_double),
                                               ctypes.POINTER(ctypes.c_double)]
@@ -63,9 +67,6 @@ def _lib():
     lib.sphf_material_text_json.restype = ctypes.c_int
     lib.sphf_free.argtypes = [ctypes.c_void_p]
     lib.sphf_free.restype = None
-    version = lib.sphf_capi_version()
-    if version != _CAPI_VERSION:
-        raise ImportError(f"{path}: C API version {version}, this module expects {_CAPI_VERSION}")
     return lib
 
 
@@ -115,6 +116,12 @@ def kernel_eta_max(name="cubic", dim=3):
 def fragment_default_threshold():
     """Default damage threshold of compute sph/fragment/atom."""
     return float(_lib().sphf_fragment_default_threshold())
+
+
+def crack_block_radius():
+    """Blocking radius of a failed node of the crack visibility criterion, in
+    units of its spacing (m/rho)^(1/d)."""
+    return float(_lib().sphf_crack_block_radius())
 
 
 def fragment_cdf_default():

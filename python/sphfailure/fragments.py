@@ -70,6 +70,11 @@ __all__ = [
 #: compute sph/fragment/atom (0.99: practically no tensile strength is left)
 DEFAULT_THRESHOLD = _models.fragment_default_threshold()
 
+#: a failed node blocks the line of sight of the pairs that pass it closer than
+#: CRACK_BLOCK_RADIUS times its spacing (m/rho)^(1/d): the criterion of
+#: pair_style sph/solid ``cracks visibility`` (``SPHFailure::kCrackBlockRadius``)
+CRACK_BLOCK_RADIUS = _models.crack_block_radius()
+
 
 def kernel_eta_max(kernel="cubic", dimension=3):
     """Kernel support in units of h of the pair sph/solid kernel ``kernel``
@@ -145,17 +150,18 @@ def _links(pos, h=None, link=1.0, eta_max=DEFAULT_ETA_MAX, length=None):
     return i[keep], j[keep]
 
 
-def _blocked(pos, i, j, crack_pos, crack_half_spacing):
+def _blocked(pos, i, j, crack_pos, crack_radius):
     """Mask of the links (i, j) whose line of sight crosses a crack node: its
     projection on the segment lies inside it and its distance from the
-    segment is below half its spacing (the visibility criterion of
-    pair_style sph/solid ``cracks visibility``)."""
+    segment is below its blocking radius, :data:`CRACK_BLOCK_RADIUS` times
+    its spacing (the visibility criterion of pair_style sph/solid
+    ``cracks visibility``)."""
     blocked = np.zeros(len(i), dtype=bool)
     if len(i) == 0 or len(crack_pos) == 0:
         return blocked
     tree = cKDTree(crack_pos)
     mid = 0.5 * (pos[i] + pos[j])
-    reach = 0.5 * np.linalg.norm(pos[j] - pos[i], axis=1) + crack_half_spacing.max()
+    reach = 0.5 * np.linalg.norm(pos[j] - pos[i], axis=1) + crack_radius.max()
     for k, near in enumerate(tree.query_ball_point(mid, reach)):
         if not near:
             continue
@@ -165,7 +171,7 @@ def _blocked(pos, i, j, crack_pos, crack_half_spacing):
         t = a @ s
         inside = (t > 0.0) & (t < r2)
         perp2 = np.einsum("ij,ij->i", a, a) * r2 - t * t
-        if np.any(inside & (perp2 < crack_half_spacing[near] ** 2 * r2)):
+        if np.any(inside & (perp2 < crack_radius[near] ** 2 * r2)):
             blocked[k] = True
     return blocked
 
@@ -230,8 +236,8 @@ def fragment_ids(pos, ids=None, h=None, damage=None, types=None, threshold=DEFAU
         volumes = np.asarray(volumes, dtype=float)
         crack = np.flatnonzero(failed)
         dim = pos.shape[1] if pos.shape[1] < 3 or np.ptp(pos[:, 2]) > 0 else 2
-        half = 0.5 * volumes[crack] ** (1.0 / dim)
-        cut = _blocked(pos[keep], i, j, pos[crack], half)
+        radius = CRACK_BLOCK_RADIUS * volumes[crack] ** (1.0 / dim)
+        cut = _blocked(pos[keep], i, j, pos[crack], radius)
         i, j = i[~cut], j[~cut]
     m = len(keep)
     graph = coo_matrix((np.ones(len(i), dtype=np.int8), (i, j)), shape=(m, m))

@@ -492,7 +492,7 @@ void ComputeSPHFragmentAtom::local_components()
 
 /* ----------------------------------------------------------------------
    visibility: the crack nodes (failed atoms of the group, local or ghost)
-   near each active local atom, as points x, y, z, (s_f/2)^2
+   near each active local atom, as points x, y, z and the squared blocking radius
 ------------------------------------------------------------------------- */
 
 void ComputeSPHFragmentAtom::crack_points_near()
@@ -523,7 +523,7 @@ void ComputeSPHFragmentAtom::crack_points_near()
         const double vol = (rmass ? rmass[f] : mass[type[f]]) / rho[f];
         crack_points.insert(crack_points.end(),
                             {x[f][0], x[f][1], x[f][2],
-                             SPHFailure::crack_half_spacing_sq(vol, domain->dimension)});
+                             SPHFailure::crack_block_radius_sq(vol, domain->dimension)});
       }
     }
     crack_end[i] = static_cast<int>(crack_points.size() / 4);

@@ -66,7 +66,7 @@ class ComputeSPHFragmentAtom : public Compute {
   class NeighList *list_full;    // occasional full list (visibility)
   bool visibility;           // no link across a crack (pair sph/solid cracks visibility)
   std::vector<int> crack_begin, crack_end;    // crack points near each local atom
-  std::vector<double> crack_points;           // x, y, z, (s_f/2)^2 of each
+  std::vector<double> crack_points;           // x, y, z, blocking radius^2
   double eta_max;            // kernel support / h used for the links
   double list_cutoff;        // > 0: the list's own cutoff (skin included), else the pair's
   bool eta_noted;            // the default eta_max has been logged

@@ -509,7 +509,7 @@ void PairSPHSolid::find_cracks()
     }
   }
 
-  // the points of this step, contiguous: x, y, z and (s_f / 2)^2
+  // the points of this step, contiguous: x, y, z and the squared blocking radius
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
   const double *rho = state->rho;
@@ -520,7 +520,7 @@ void PairSPHSolid::find_cracks()
     p[0] = x[f][0];
     p[1] = x[f][1];
     p[2] = x[f][2];
-    p[3] = SPHFailure::crack_half_spacing_sq((rmass ? rmass[f] : mass[type[f]]) / rho[f], dim);
+    p[3] = SPHFailure::crack_block_radius_sq((rmass ? rmass[f] : mass[type[f]]) / rho[f], dim);
     p += 4;
   }
 }

@@ -81,7 +81,7 @@ class PairSPHSolid : public Pair {
   class NeighList *list_full;        // full list (VISIBILITY): the failed neighbours of each node
   std::vector<char> failed;          // local + ghost atoms: has failed
   // failed nodes within the kernel support of each local atom: x, y, z and
-  // (s_f/2)^2 of each, entries crack_begin[i] .. crack_end[i] - 1
+  // the squared blocking radius of each (sph_crack.h), entries crack_begin[i] .. crack_end[i] - 1
   std::vector<int> crack_begin, crack_end, crack_index;
   std::vector<double> crack_points;
   bigint crack_nfailed = -1;    // failed local + ghost atoms when the lists were built

@@ -5,6 +5,7 @@
 
 #include "sph_capi.h"
 
+#include "sph_crack.h"
 #include "sph_fragment_defs.h"
 #include "sph_kernel.h"
 #include "sph_material.h"
@@ -21,7 +22,7 @@ using namespace SPHFailure;
 
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;    // 2: sphf_crack_block_radius
 enum { OK = 0, INPUT_ERROR = 1, OTHER_ERROR = 2 };
 
 char *copy_string(const std::string &s)
@@ -164,6 +165,11 @@ int sphf_kernel_eta_max(const char *name, int dim, double *eta_max, char **error
 double sphf_fragment_default_threshold(void)
 {
   return kFragmentDefaultThreshold;
+}
+
+double sphf_crack_block_radius(void)
+{
+  return kCrackBlockRadius;
 }
 
 void sphf_fragment_cdf_default(int *n, double *fmin, double *fmax)

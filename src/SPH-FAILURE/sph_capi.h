@@ -35,6 +35,10 @@ int sphf_kernel_eta_max(const char *name, int dim, double *eta_max, char **error
 
 /* default threshold of compute sph/fragment/atom (failed: D >= threshold) */
 double sphf_fragment_default_threshold(void);
+/* blocking radius of a failed node, in units of its spacing, of the
+   visibility criterion of cracks (pair sph/solid, compute
+   sph/fragment/atom) */
+double sphf_crack_block_radius(void);
 /* default sample grid of the cumulative mass distribution of compute
    sph/fragments (keyword cdf N fmin fmax) */
 void sphf_fragment_cdf_default(int *n, double *fmin, double *fmax);

@@ -9,7 +9,9 @@ With *cracks visibility* no pair whose line of sight crosses the failed
 column carries tension, and the halves fly apart freely; with *cracks pair*
 only the pairs that include a failed node are cut, and the pairs 2 dx apart
 across the column still hold.  A single failed node in the strip, a hole
-rather than a crack, must not cut it.
+rather than a crack, must not cut it.  A diagonal crack, failed nodes
+s sqrt(2) apart, must cut it too (the blocking radius of a failed node,
+0.85 s, exceeds s / sqrt(2)).
 """
 
 import numpy as np
@@ -56,8 +58,18 @@ COLUMN = "(x>-v_dx)*(x<0)"
 HOLE = "(x>-v_dx)*(x<0)*(y>4*v_dx)*(y<5*v_dx)"
 
 
-def left_velocity(tmp_path, cracks, crack=COLUMN, formulation="standard", nprocs=1):
+# the diagonal x = y through the right half (the nodes i = j), with the halves
+# on either side of it
+DIAGONAL = "abs(x-y)<0.5*v_dx"
+DIAGONAL_HALVES = ("variable xl atom (x-y)<0.5*v_dx", "variable xr atom (x-y)>0.5*v_dx")
+
+
+def left_velocity(tmp_path, cracks, crack=COLUMN, formulation="standard", nprocs=1,
+                  halves=None):
     script = SCRIPT.format(data=DATA, cracks=cracks, crack=crack, formulation=formulation)
+    if halves:
+        script = script.replace("variable xl atom x<0", halves[0])
+        script = script.replace("variable xr atom x>0", halves[1])
     th = run_lammps(script, str(tmp_path), nprocs=nprocs).thermo[0]
     assert abs(th["TotEng"][-1] / th["TotEng"][0] - 1) < 2e-3
     return np.asarray(th["v_vl"])
@@ -71,6 +83,16 @@ def test_visibility_cuts_a_crack_one_node_wide(tmp_path, formulation):
     assert held.max() > -0.2
     # cut: the left half keeps moving away (the failed column drags on it a
     # little: it moves with the left half and meets the right one only in contact)
+    assert cut.max() < -0.9
+
+
+@pytest.mark.parametrize("formulation", ["standard", "crk"])
+def test_visibility_cuts_a_diagonal_crack(tmp_path, formulation):
+    held = left_velocity(tmp_path / "none", "cracks none", crack=DIAGONAL,
+                         formulation=formulation, halves=DIAGONAL_HALVES)
+    cut = left_velocity(tmp_path / "vis", "cracks visibility", crack=DIAGONAL,
+                        formulation=formulation, halves=DIAGONAL_HALVES)
+    assert held.max() > -0.2
     assert cut.max() < -0.9
 
 

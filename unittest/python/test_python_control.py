@@ -176,10 +176,11 @@ def test_rod_damage_fix_fields(rod_run):
 
 def test_rod_fragment_table_matches_offline_analysis(rod_run):
     """compute sph/fragments, read from Python, equals the offline analysis
-    (sphfailure.fragments) of the same extracted snapshot."""
+    (sphfailure.fragments) of the same extracted snapshot, with the crack
+    visibility that the run's compute applies (cracks auto with a damage fix)."""
     total = rod_run["snaps"][0]["mass"].sum()
     for snap, table in zip(rod_run["snaps"], rod_run["tables"]):
-        frag, offline = fragments.analyse_frame(snap)
+        frag, offline = fragments.analyse_frame(snap, visibility=True)
         np.testing.assert_array_equal(snap["fragment"], frag)
         np.testing.assert_array_equal(table.id, offline.id)
         np.testing.assert_array_equal(table.count, offline.count)
