@@ -261,10 +261,13 @@ def analyse_run(prefix, figdir, band):
     frag_run = frame["fragment"].astype(np.int64)
     pos = np.column_stack([frame["x"], frame["y"], frame["z"]])
     vel = np.column_stack([frame["vx"], frame["vy"], frame["vz"]])
-    # offline cross-check of the in-run fragment IDs (same links: r < (h_i + h_j))
+    # offline cross-check of the in-run fragment IDs: the same links (r < h_i + h_j,
+    # none across a crack: the run's cracks auto is visibility), but without the
+    # fragment history of the run (its fragments only split), so it can find fewer
     frag_off = fragment_ids(pos[steel], frame["id"][steel], frame["h"][steel],
                             frame["damage"][steel], frame["type"][steel],
-                            damaged_types=(DAMAGED_TYPE,))
+                            damaged_types=(DAMAGED_TYPE,), visibility=True,
+                            volumes=frame["mass"][steel] / frame["rho"][steel])
     table = fragment_table(frag_run[steel], frame["mass"][steel], pos[steel], vel[steel],
                            rho=frame["rho"][steel], step=frame.step, time=frame.time)
     table.to_csv(os.path.join(figdir, f"{name}_fragments.csv"))
