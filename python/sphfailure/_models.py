@@ -15,8 +15,8 @@ import json
 import os
 
 __all__ = ["MaterialFileError", "library_path", "kernel_names", "kernel_eta_max",
-           "fragment_default_threshold", "crack_block_radius", "fragment_cdf_default", "fragment_columns", "read_material_file_json",
-           "parse_material_text_json"]
+           "fragment_default_threshold", "crack_block_radius", "fragment_cdf_default",
+           "fragment_columns", "read_material_file_json", "parse_material_text_json"]
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 _LIBNAME = "libsphfailure_models.so"
