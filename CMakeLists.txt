@@ -207,6 +207,11 @@ target_compile_definitions(sphfailureplugin PRIVATE LAMMPS_SMALLBIG
 target_link_libraries(sphfailureplugin PRIVATE sphmodels)
 # sqrt without the errno branch in the pair loops (nothing here reads errno)
 target_compile_options(sphfailureplugin PRIVATE -fno-math-errno)
+# the 4-wide vectors of the 3-D CRKSPH pass never cross a call (always
+# inlined); GCC would still note the AVX calling convention of the baseline clone
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(sphfailureplugin PRIVATE -Wno-psabi)
+endif()
 target_compile_options(sphmodels PRIVATE -fno-math-errno)
 # OpenMP threads of pair sph/solid/omp and of fix sph/solid under package omp.  The plugin
 # uses the OpenMP runtime LAMMPS itself loaded: the LAMMPS wheel bundles its

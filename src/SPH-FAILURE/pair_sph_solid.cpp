@@ -67,6 +67,200 @@ static inline double monaghan_viscosity(double alpha, double beta, double hij, d
   return 2.0 * hv * (-alpha * 0.5 * (ci + cj) * den + beta * hv) / (den * den * (rhoi + rhoj));
 }
 
+#if SPHFAILURE_VECTOR_CRK
+// Vectors of the CRKSPH force pass: a 3-vector (padded) in 4 doubles, one
+// AVX register (two SSE2 registers in the baseline build), a 2-vector in 2
+// doubles.  Every helper is inlined, so no vector crosses a call (GCC's
+// -Wpsabi note about the ABI of such calls is off in CMakeLists.txt)
+namespace {
+#define SPHF_VINLINE inline __attribute__((always_inline))
+typedef double v4d __attribute__((vector_size(32)));
+typedef double v2d __attribute__((vector_size(16)));
+template <int DIM> struct CrkVec {
+  using V = std::conditional_t<DIM == 3, v4d, v2d>;
+  static constexpr int kCol = DIM == 3 ? 4 : 2;    // a column in the node record
+  static SPHF_VINLINE V load(const double *p)
+  {
+    V v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  static SPHF_VINLINE void store(double *p, V v) { std::memcpy(p, &v, sizeof v); }
+  static SPHF_VINLINE V splat(double s) { return V{} + s; }
+  template <int K> static SPHF_VINLINE V lane(V v)
+  {
+    if constexpr (DIM == 3)
+      return __builtin_shufflevector(v, v, K, K, K, K);
+    else
+      return __builtin_shufflevector(v, v, K, K);
+  }
+  // the 4th place of a 3-D vector cleared
+  static SPHF_VINLINE V pad(V v)
+  {
+    if constexpr (DIM == 3)
+      return __builtin_shufflevector(v, V{}, 0, 1, 2, 7);
+    else
+      return v;
+  }
+  static SPHF_VINLINE double sum(V v)
+  {
+    if constexpr (DIM == 3)
+      return v[0] + v[1] + v[2];
+    else
+      return v[0] + v[1];
+  }
+  // sum_b col_b x_b of the DIM columns at p (kCol apart)
+  static SPHF_VINLINE V columns_times(const double *p, V x)
+  {
+    V r = load(p) * lane<0>(x) + load(p + kCol) * lane<1>(x);
+    if constexpr (DIM == 3) r += load(p + 2 * kCol) * lane<2>(x);
+    return r;
+  }
+  // the in-plane (2-D) or whole (3-D) part of the row-major 3x3 L, which
+  // the outer products a (x) b change: rows 0 and 1 at [0, 2) and [3, 5) in
+  // 2-D; the elements [0, 4), [4, 8) and 8 in 3-D
+  struct Outer {
+    V lo{}, hi{};
+    double last = 0.0;
+    static SPHF_VINLINE void parts(V a, V b, V &lo, V &hi, double &last)
+    {
+      if constexpr (DIM == 3) {
+        lo = __builtin_shufflevector(a, a, 0, 0, 0, 1) * __builtin_shufflevector(b, b, 0, 1, 2, 0);
+        hi = __builtin_shufflevector(a, a, 1, 1, 2, 2) * __builtin_shufflevector(b, b, 1, 2, 0, 1);
+        last = a[2] * b[2];
+      } else {
+        lo = lane<0>(a) * b;
+        hi = lane<1>(a) * b;
+        last = 0.0;
+      }
+    }
+    SPHF_VINLINE void subtract(V a, V b)
+    {
+      V l, h;
+      double e;
+      parts(a, b, l, h, e);
+      lo -= l;
+      hi -= h;
+      last -= e;
+    }
+    // L += a (x) b, or the accumulated sum when a and b are absent
+    static SPHF_VINLINE void add_to(double *L, V lo, V hi, double last)
+    {
+      constexpr int second = DIM == 3 ? 4 : 3;
+      store(L, load(L) + lo);
+      store(L + second, load(L + second) + hi);
+      if constexpr (DIM == 3) L[8] += last;
+    }
+    static SPHF_VINLINE void add_outer(double *L, V a, V b)
+    {
+      V l, h;
+      double e;
+      parts(a, b, l, h, e);
+      add_to(L, l, h, e);
+    }
+  };
+};
+#undef SPHF_VINLINE
+}    // namespace
+#endif
+
+// the viscous v_ij . x_ij of the CRKSPH viscosity with the velocities
+// reconstructed to the midpoint (Frontiere et al. 2017, sec. 2.4): g_i, g_j
+// are the projections (x_ij / 2) . L . (x_ij / 2) of each node's last
+// velocity gradient; the van Leer limiter of min(g_i/g_j, g_j/g_i) is 0 for
+// opposite signs, else 4 r / (1 + r)^2 of r = g_i / g_j, which is
+// 4 g_i g_j / (g_i + g_j)^2, the same for r and 1/r (one division)
+template <int DIM>
+static inline double limited_vdotr(double vdotr, double gradi, double gradj, double rsq, double Vi,
+                                   double Vj)
+{
+  double phi = 0.0;
+  const double gigj = gradi * gradj;
+  if (gigj > 0.0) {
+    const double gsum = gradi + gradj;
+    phi = 4.0 * gigj / (gsum * gsum);
+  }
+  // points closer than their spacing get the full viscosity back,
+  // smoothly (a rational form of exp(-s^2), s = (spc - r) / (0.2 spc))
+  const double vmean = 0.5 * (Vi + Vj);
+  if (phi > 0.0 && (DIM == 3 ? rsq * rsq * rsq < vmean * vmean : rsq < vmean)) {
+    const double r = std::sqrt(rsq);
+    const double spc = DIM == 3 ? std::cbrt(vmean) : std::sqrt(vmean);
+    const double s = (spc - r) / (0.2 * spc), s2 = s * s;
+    phi /= 1.0 + s2 * (1.0 + s2 * (0.5 + s2 / 6.0));
+  }
+  // (v_ij - phi (L_i + L_j) x_ij / 2) . x_ij
+  return vdotr - 2.0 * phi * (gradi + gradj);
+}
+
+// the compressive contact of a CRKSPH pair of two fragments (or across a
+// crack): the plain kernel gradient 2 gw x_ij, the pressures cut at zero,
+// and a unilateral volumetric rate (see eval_solid); node j's shares go to
+// dej and drhoj unless they are null (a ghost without newton)
+template <int DIM>
+static inline void crk_contact(double a_visc, double b_visc, double hij, double vdotr, double rsq,
+                               double ci, double cj, double rhoi, double rhoj, double pres_i,
+                               double pres_j, double Vi, double Vj, double inv_mi, double inv_mj,
+                               double gw, const double *d, const double *dv, double *fij,
+                               double &dei, double &divi, double *dej, double *drhoj)
+{
+  const double VV = Vi * Vj;
+  const double visc = monaghan_viscosity(a_visc, b_visc, hij, vdotr, rsq, ci, cj, rhoi, rhoj);
+  const double Q = rhoi * rhoj * visc;
+  const double pi_c = MAX(pres_i, 0.0), pj_c = MAX(pres_j, 0.0);
+  double vG = 0.0;
+  for (int a = 0; a < DIM; a++) {
+    const double G = 2.0 * gw * d[a];
+    fij[a] = -0.5 * VV * (pi_c + pj_c + Q) * G;
+    vG += dv[a] * G;
+  }
+  dei += 0.5 * VV * (pj_c + 0.5 * Q) * vG * inv_mi;
+  const double rate = vdotr * gw;    // > 0 when approaching
+  if (rate > 0.0 || pres_i > 0.0) divi += Vj * rate;
+  if (dej) {
+    *dej += 0.5 * VV * (pi_c + 0.5 * Q) * vG * inv_mj;
+    if (rate > 0.0 || pres_j > 0.0) *drhoj += Vi * rhoj * rate;
+  }
+}
+
+// what the scalar CRKSPH force pass reads of a node record (CRKNodeLayout):
+// sigma as [xx yy zz xy xz yz], the corrected kernel gradient, and in 3-D
+// the quadratic form x.L.x of the last velocity gradient
+template <int DIM> static inline void node_sigma(const double *p, double *s)
+{
+  using Node = CRKNodeLayout<DIM>;
+  const double *T = p + Node::kT;    // column b at DIM b (4 b in 3-D)
+  if constexpr (DIM == 3) {
+    s[0] = T[0], s[1] = T[5], s[2] = T[10], s[3] = T[1], s[4] = T[2], s[5] = T[6];
+  } else {
+    // the in-plane components, which are all that the 2-D sums read
+    s[0] = T[0], s[1] = T[3], s[3] = T[1], s[2] = s[4] = s[5] = 0.0;
+  }
+}
+
+template <int DIM>
+static inline void node_gradient(const double *corr, const double *x, double W, double gw,
+                                 double *grad)
+{
+  if constexpr (DIM == 3)
+    RKPairColumns3::gradient(corr, x, W, gw, grad);
+  else
+    RKPairColumns2::gradient(corr, x, W, gw, grad);
+}
+
+template <int DIM> static inline double node_quadratic(const double *p, const double *x)
+{
+  constexpr int col = DIM == 3 ? 4 : 2;
+  const double *Q = p + CRKNodeLayout<DIM>::kQ;    // column b at col b
+  double q = 0.0;
+  for (int b = 0; b < DIM; b++) {
+    double Qx = 0.0;
+    for (int a = 0; a < DIM; a++) Qx += Q[col * b + a] * x[a];
+    q += Qx * x[b];
+  }
+  return q;
+}
+
 // an address inside this shared object, to find the folder it was installed in
 static void plugin_location_anchor() {}
 
@@ -409,7 +603,7 @@ void PairSPHSolid::init_style()
   solid_path = formulation == CRK || table.any_strength() || tensile_eps > 0.0 || corrected ||
       separate_every > 0 || cracks != CRACKS_NONE;
   rk_msize = domain->dimension == 3 ? RKMoments<3>::kSize : RKMoments<2>::kSize;
-  rk_csize = domain->dimension == 3 ? RKPairForm<3>::kSize : RKPairForm<2>::kSize;
+  rk_csize = domain->dimension == 3 ? NodeLayout<3>::kCorrSize : NodeLayout<2>::kCorrSize;
   rk_nstride = domain->dimension == 3 ? node_stride<3>() : node_stride<2>();
 
   PairPhysics physics;
@@ -586,12 +780,17 @@ void PairSPHSolid::refresh_fragments()
   comm->forward_comm(this);
 }
 
+int PairSPHSolid::rk_corr_offset() const
+{
+  return domain->dimension == 3 ? NodeLayout<3>::kCorr : NodeLayout<2>::kCorr;
+}
+
 int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
   if (pair_comm == COMM_RK_CORRECTION) {
     int m = 0;
     for (int k = 0; k < n; k++) {
-      const double *corr = rk_node + (bigint) list[k] * rk_nstride + kNodeCorr;
+      const double *corr = rk_node + (bigint) list[k] * rk_nstride + rk_corr_offset();
       for (int c = 0; c < rk_csize; c++) buf[m++] = corr[c];
     }
     return m;
@@ -606,7 +805,7 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
   if (pair_comm == COMM_RK_CORRECTION) {
     int m = 0;
     for (int i = first; i < first + n; i++) {
-      double *corr = rk_node + (bigint) i * rk_nstride + kNodeCorr;
+      double *corr = rk_node + (bigint) i * rk_nstride + rk_corr_offset();
       for (int c = 0; c < rk_csize; c++) corr[c] = buf[m++];
     }
     return;
@@ -1142,12 +1341,20 @@ void PairSPHSolid::eval_crk_dispatch(const Shape &shape)
     rk_corrections<Shape, NEWTON, 3>(shape);
     if (tensile)
       run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk<Shape, NEWTON, 1, 3>(shape, a, lo, hi); });
+#if SPHFAILURE_VECTOR_CRK
+    else if (crk_consistent)
+      run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk_vector<Shape, NEWTON, 3>(shape, a, lo, hi); });
+#endif
     else
       run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk<Shape, NEWTON, 0, 3>(shape, a, lo, hi); });
   } else {
     rk_corrections<Shape, NEWTON, 2>(shape);
     if (tensile)
       run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk<Shape, NEWTON, 1, 2>(shape, a, lo, hi); });
+#if SPHFAILURE_VECTOR_CRK
+    else if (crk_consistent)
+      run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk_vector<Shape, NEWTON, 2>(shape, a, lo, hi); });
+#endif
     else
       run_loops(parts, [&](const Accum &a, int lo, int hi) { eval_crk<Shape, NEWTON, 0, 2>(shape, a, lo, hi); });
   }
@@ -1202,6 +1409,7 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
   double **sig = state->sigma;
   const double *cs = state->soundspeed;
   double **Llast = limiter ? state->vgrad_last : nullptr;
+  using Node = NodeLayout<DIM>;
   constexpr int stride = node_stride<DIM>();
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
@@ -1211,23 +1419,40 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     const double mi = rmass ? rmass[i] : mass[type[i]];
     double *p = rk_node + (bigint) i * stride;
     for (int a = 0; a < 3; a++) {
-      p[kNodeX + a] = x[i][a];
-      p[kNodeV + a] = vest[i][a];
+      p[Node::kX + a] = x[i][a];
+      p[Node::kV + a] = vest[i][a];
     }
-    p[kNodeH] = h[i];
-    p[kNodeRho] = rho[i];
-    p[kNodeCs] = cs[i];
-    p[kNodeVol] = mi / rho[i];
-    p[kNodeInvMass] = 1.0 / mi;
-    for (int k = 0; k < 6; k++) p[kNodeSig + k] = sig[i][k];
-    if (DIM == 3 && Llast) {
-      double *q = p + node_last<DIM>();
-      for (int a = 0; a < DIM; a++)
-        for (int b = a; b < DIM; b++)
-          *q++ = a == b ? Llast[i][4 * a] : Llast[i][3 * a + b] + Llast[i][3 * b + a];
+    p[Node::kH] = h[i];
+    p[Node::kRho] = rho[i];
+    p[Node::kCs] = cs[i];
+    p[Node::kVol] = mi / rho[i];
+    p[Node::kInvMass] = 1.0 / mi;
+    if constexpr (DIM == 3) {
+      static constexpr int kSym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+      p[Node::kInvMass + 1] = 0.0;
+      for (int b = 0; b < 3; b++) {
+        for (int a = 0; a < 3; a++) p[Node::kT + 4 * b + a] = sig[i][kSym[a][b]];
+        p[Node::kT + 4 * b + 3] = 0.0;
+      }
+      if (Llast) {
+        for (int b = 0; b < 3; b++) {
+          for (int a = 0; a < 3; a++)
+            p[Node::kQ + 4 * b + a] = 0.5 * (Llast[i][3 * a + b] + Llast[i][3 * b + a]);
+          p[Node::kQ + 4 * b + 3] = 0.0;
+        }
+      }
+    } else {
+      p[Node::kT] = sig[i][0];
+      p[Node::kT + 1] = p[Node::kT + 2] = sig[i][3];
+      p[Node::kT + 3] = sig[i][1];
+      if (Llast) {
+        p[Node::kQ] = Llast[i][0];
+        p[Node::kQ + 1] = p[Node::kQ + 2] = 0.5 * (Llast[i][1] + Llast[i][3]);
+        p[Node::kQ + 3] = Llast[i][4];
+      }
     }
     if (i < nlocal && t2m[type[i]] >= 0)
-      Moments::add(rk_moments[i], p[kNodeVol], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0),
+      Moments::add(rk_moments[i], p[Node::kVol], origin, sigma_d * hpow(1.0 / h[i]) * shape.f(0.0),
                    0.0);
   }
 
@@ -1255,7 +1480,13 @@ void PairSPHSolid::rk_corrections(const Shape &shape)
     if (t2m[type[i]] < 0) continue;
     double c[RKCorrection<DIM>::kSize];
     RKCorrection<DIM>::from_moments(rk_moments[i], c);
-    RKPairForm<DIM>::from_correction(c, rk_node + (bigint) i * stride + kNodeCorr);
+    double *pc = rk_node + (bigint) i * stride + Node::kCorr;
+    double pf[RKPairForm<DIM>::kSize];
+    RKPairForm<DIM>::from_correction(c, pf);
+    if constexpr (DIM == 3)
+      RKPairColumns3::from_pair_form(pf, pc);
+    else
+      RKPairColumns2::from_pair_form(pf, pc);
   }
   pair_comm = COMM_RK_CORRECTION;
   comm->forward_comm(this, rk_csize);
@@ -1276,6 +1507,7 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
   const double sigma_d = Shape::sigma(DIM);
   const double eta2 = Shape::eta_max * Shape::eta_max;
   auto hpow = [](double invh) { return DIM == 3 ? invh * invh * invh : invh * invh; };
+  using Node = NodeLayout<DIM>;
   constexpr int stride = node_stride<DIM>();
   const double *node = rk_node;
   double **moments = acc.moments;
@@ -1292,8 +1524,8 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double *pi = node + (bigint) i * stride;
-    const double *xi = pi + kNodeX;
-    const double hi = pi[kNodeH];
+    const double *xi = pi + Node::kX;
+    const double hi = pi[Node::kH];
     // the pairs inside the kernel's support first (a loop without branches
     // that writes every neighbour at the next free slot, which only the
     // interacting ones keep), then their kernel in a second loop whose
@@ -1306,10 +1538,10 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
       const double *pj = node + (bigint) j * stride;
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) {
-        const double da = xi[a] - pj[kNodeX + a];
+        const double da = xi[a] - pj[Node::kX + a];
         rsq += da * da;
       }
-      const double hij = 0.5 * (hi + pj[kNodeH]);
+      const double hij = 0.5 * (hi + pj[Node::kH]);
       const bool inside = rsq < eta2 * hij * hij && t2m[type[j]] >= 0;
       pair_j[npair] = j;
       pair_kernel[2 * npair] = rsq;
@@ -1318,7 +1550,7 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
     for (bigint k = first; k < npair; k++) {
       const int j = pair_j[k];
       const double rsq = pair_kernel[2 * k];
-      const double hij = 0.5 * (hi + node[(bigint) j * stride + kNodeH]);
+      const double hij = 0.5 * (hi + node[(bigint) j * stride + Node::kH]);
       // one division for 1/h and 1/r: 1/(h r), with r = h for coincident nodes
       const double r = std::sqrt(rsq);
       const double rr = r > 0.0 ? r : hij;
@@ -1330,7 +1562,7 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
       pair_kernel[2 * k + 1] = norm * invh * shape.df(r * invh) * inv_r;
     }
     rk_pair_count[ii] = static_cast<int>(npair - first);
-    const double Vi = pi[kNodeVol];
+    const double Vi = pi[Node::kVol];
     double *mi = moments[i];
     for (bigint k = first; k < npair; k++) {
       const int j = pair_j[k];
@@ -1339,8 +1571,8 @@ void PairSPHSolid::rk_moments_loop(const Shape &shape, const Accum &acc, int iif
       if (crack_active && crack_cut(i, j, x[i], x[j])) continue;
       const double *pj = node + (bigint) j * stride;
       double d[3];
-      for (int a = 0; a < DIM; a++) d[a] = xi[a] - pj[kNodeX + a];
-      Moments::add_pair(mi, (NEWTON || j < nlocal) ? moments[j] : nullptr, pj[kNodeVol], Vi, d,
+      for (int a = 0; a < DIM; a++) d[a] = xi[a] - pj[Node::kX + a];
+      Moments::add_pair(mi, (NEWTON || j < nlocal) ? moments[j] : nullptr, pj[Node::kVol], Vi, d,
                         pair_kernel[2 * k], pair_kernel[2 * k + 1]);
     }
   }
@@ -1350,7 +1582,6 @@ template <class Shape, int NEWTON, int TENSILE, int DIM>
 void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, int iito)
 {
   static constexpr int kSym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
-  using PairForm = RKPairForm<DIM>;
   double **x = atom->x;
   double **f = acc.f;
   const int *type = atom->type;
@@ -1372,6 +1603,7 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
 
   const int *ilist = list->ilist;
 
+  using Node = NodeLayout<DIM>;
   constexpr int stride = node_stride<DIM>();
   const double *pair_kernel = rk_pair_kernel;
   const int *pair_j = rk_pair_j;
@@ -1379,12 +1611,13 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
     const int i = ilist[ii];
     if (t2m[type[i]] < 0) continue;
     const double *pi = rk_node + (bigint) i * stride;
-    const double rhoi = pi[kNodeRho], Vi = pi[kNodeVol], inv_mi = pi[kNodeInvMass],
-                 ci = pi[kNodeCs], hi = pi[kNodeH];
-    const double *xi = pi + kNodeX;
-    const double *vi = pi + kNodeV;
-    const double *si = pi + kNodeSig;
-    const double *corri = pi + kNodeCorr;
+    const double rhoi = pi[Node::kRho], Vi = pi[Node::kVol], inv_mi = pi[Node::kInvMass],
+                 ci = pi[Node::kCs], hi = pi[Node::kH];
+    const double *xi = pi + Node::kX;
+    const double *vi = pi + Node::kV;
+    double si[6];
+    node_sigma<DIM>(pi, si);
+    const double *corri = pi + Node::kCorr;
     double fi[3] = {0.0, 0.0, 0.0};
     double Li[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double dei = 0.0, divi_contact = 0.0;
@@ -1397,49 +1630,33 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
       double d[3] = {0.0, 0.0, 0.0}, dv[3] = {0.0, 0.0, 0.0};
       double rsq = 0.0;
       for (int a = 0; a < DIM; a++) {
-        d[a] = xi[a] - pj[kNodeX + a];
+        d[a] = xi[a] - pj[Node::kX + a];
         rsq += d[a] * d[a];
       }
       if (rsq == 0.0) continue;
-      const double hij = 0.5 * (hi + pj[kNodeH]);
+      const double hij = 0.5 * (hi + pj[Node::kH]);
       double vdotr = 0.0;
       for (int a = 0; a < DIM; a++) {
-        dv[a] = vi[a] - pj[kNodeV + a];
+        dv[a] = vi[a] - pj[Node::kV + a];
         vdotr += dv[a] * d[a];
       }
-      const double rhoj = pj[kNodeRho], Vj = pj[kNodeVol], inv_mj = pj[kNodeInvMass],
-                   cj = pj[kNodeCs];
+      const double rhoj = pj[Node::kRho], Vj = pj[Node::kVol], inv_mj = pj[Node::kInvMass],
+                   cj = pj[Node::kCs];
       const double VV = Vi * Vj;
       const bool own_j = NEWTON || j < nlocal;
-      double g[3] = {0.0, 0.0, 0.0}, G[3] = {0.0, 0.0, 0.0}, fij[3] = {0.0, 0.0, 0.0};
-      for (int a = 0; a < DIM; a++) g[a] = gw * d[a];
+      double G[3] = {0.0, 0.0, 0.0}, fij[3] = {0.0, 0.0, 0.0};
 
       if ((frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) ||
           (crack_active && crack_cut(i, j, x[i], x[j]))) {
-        // compressive contact of two fragments (or across a crack), plain kernel gradient
-        const double visc =
-            monaghan_viscosity(a_visc, b_visc, hij, vdotr, rsq, ci, cj, rhoi, rhoj);
-        const double Q = rhoi * rhoj * visc;
-        const double pi_c = MAX(pres[i], 0.0), pj_c = MAX(pres[j], 0.0);
-        double vG = 0.0;
-        for (int a = 0; a < DIM; a++) {
-          G[a] = 2.0 * g[a];
-          fij[a] = -0.5 * VV * (pi_c + pj_c + Q) * G[a];
-          vG += dv[a] * G[a];
-        }
-        dei += 0.5 * VV * (pj_c + 0.5 * Q) * vG * inv_mi;
-        const double rate = vdotr * gw;    // > 0 when approaching
-        // a unilateral contact (see eval_solid)
-        if (rate > 0.0 || pres[i] > 0.0) divi_contact += Vj * rate;
-        if (own_j) {
-          de[j] += 0.5 * VV * (pi_c + 0.5 * Q) * vG * inv_mj;
-          if (rate > 0.0 || pres[j] > 0.0) drho_acc[j] += Vi * rhoj * rate;
-        }
+        // compressive contact of two fragments (or across a crack)
+        crk_contact<DIM>(a_visc, b_visc, hij, vdotr, rsq, ci, cj, rhoi, rhoj, pres[i], pres[j], Vi,
+                         Vj, inv_mi, inv_mj, gw, d, dv, fij, dei, divi_contact,
+                         own_j ? de + j : nullptr, own_j ? drho_acc + j : nullptr);
       } else {
         double gi[3], gj[3], dn[3];
         for (int a = 0; a < DIM; a++) dn[a] = -d[a];
-        PairForm::gradient(corri, d, W, gw, gi);          // grad_i W^R_ij
-        PairForm::gradient(pj + kNodeCorr, dn, W, gw, gj);    // grad_j W^R_ji
+        node_gradient<DIM>(corri, d, W, gw, gi);             // grad_i W^R_ij
+        node_gradient<DIM>(pj + Node::kCorr, dn, W, gw, gj);    // grad_j W^R_ji
         for (int a = 0; a < DIM; a++) G[a] = gi[a] - gj[a];
 
         // viscous pressure, with the velocities reconstructed to the midpoint
@@ -1447,51 +1664,10 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
         if (Llast && vdotr < 0.0) {
           // the velocity differences of each node to the midpoint along x_ij,
           // g = (x_ij / 2) . L . (x_ij / 2)
-          double gradi = 0.0, gradj = 0.0;
-          if constexpr (DIM == 3) {
-            // from the quadratic form of L in the node record
-            const double *qi = pi + node_last<DIM>(), *qj = pj + node_last<DIM>();
-            int k = 0;
-            for (int a = 0; a < DIM; a++)
-              for (int b = a; b < DIM; b++, k++) {
-                const double dd = d[a] * d[b];
-                gradi += qi[k] * dd;
-                gradj += qj[k] * dd;
-              }
-            gradi *= 0.25;
-            gradj *= 0.25;
-          } else {
-            const double *Lai = Llast[i], *Laj = Llast[j];
-            for (int a = 0; a < DIM; a++) {
-              double Lxi = 0.0, Lxj = 0.0;
-              for (int b = 0; b < DIM; b++) {
-                Lxi += Lai[3 * a + b] * 0.5 * d[b];
-                Lxj += Laj[3 * a + b] * 0.5 * d[b];
-              }
-              gradi += Lxi * 0.5 * d[a];
-              gradj += Lxj * 0.5 * d[a];
-            }
-          }
-          // van Leer limiter of min(g_i/g_j, g_j/g_i): 0 for opposite signs,
-          // else 4 r / (1 + r)^2 of r = g_i / g_j, which is 4 g_i g_j / (g_i + g_j)^2,
-          // the same for r and 1/r (one division)
-          double phi = 0.0;
-          const double gigj = gradi * gradj;
-          if (gigj > 0.0) {
-            const double gsum = gradi + gradj;
-            phi = 4.0 * gigj / (gsum * gsum);
-          }
-          // points closer than their spacing get the full viscosity back,
-          // smoothly (a rational form of exp(-s^2), s = (spc - r) / (0.2 spc))
-          const double vmean = 0.5 * (Vi + Vj);
-          if (phi > 0.0 && (DIM == 3 ? rsq * rsq * rsq < vmean * vmean : rsq < vmean)) {
-            const double r = std::sqrt(rsq);
-            const double spc = DIM == 3 ? std::cbrt(vmean) : std::sqrt(vmean);
-            const double s = (spc - r) / (0.2 * spc), s2 = s * s;
-            phi /= 1.0 + s2 * (1.0 + s2 * (0.5 + s2 / 6.0));
-          }
-          // (v_ij - phi (L_i + L_j) x_ij / 2) . x_ij
-          vdotr_q = vdotr - 2.0 * phi * (gradi + gradj);
+          // (from the symmetric part of L in the node record)
+          const double gradi = 0.25 * node_quadratic<DIM>(pi, d);
+          const double gradj = 0.25 * node_quadratic<DIM>(pj, d);
+          vdotr_q = limited_vdotr<DIM>(vdotr, gradi, gradj, rsq, Vi, Vj);
         }
         const double visc =
             monaghan_viscosity(a_visc, b_visc, hij, vdotr_q, rsq, ci, cj, rhoi, rhoj);
@@ -1499,7 +1675,8 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
 
         // stresses (plus the artificial stress) acting through G
         double Ti[6], Tj[6];
-        const double *sj = pj + kNodeSig;
+        double sj[6];
+        node_sigma<DIM>(pj, sj);
         for (int k = 0; k < 6; k++) {
           Ti[k] = si[k];
           Tj[k] = sj[k];
@@ -1580,6 +1757,136 @@ void PairSPHSolid::eval_crk(const Shape &shape, const Accum &acc, int iifrom, in
     for (int k = 0; k < 9; k++) L[i][k] += Li[k];
   }
 }
+
+#if SPHFAILURE_VECTOR_CRK
+
+// The conservative CRKSPH force pass of eval_crk (TENSILE 0) with the
+// DIM-vectors of a pair in vectors (CrkVec: 4 doubles in 3-D, 2 in 2-D):
+// the corrected gradients from the correction columns (RKPairColumns2/3),
+// the stress products from the stress columns, the limiter's projections
+// from the columns of L's symmetric part, the outer products of L a part at
+// a time (CrkVec::Outer).  The same sums as eval_crk, to round-off.
+template <class Shape, int NEWTON, int DIM>
+void PairSPHSolid::eval_crk_vector(const Shape &, const Accum &acc, int iifrom, int iito)
+{
+  using Node = NodeLayout<DIM>;
+  using Vec = CrkVec<DIM>;
+  using V = typename Vec::V;
+  using Outer = typename Vec::Outer;
+  constexpr int stride = node_stride<DIM>();
+  double **x = atom->x;
+  double **f = acc.f;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double *pres = state->pressure;
+  const bool limited = limiter;
+  double *de = acc.de;
+  double *drho_acc = acc.drho;    // only the contact pairs' volumetric rate
+  double **L = acc.L;
+  const double *frag = (separate_every > 0) ? state->fragment : nullptr;
+  const int *t2m = table.type_map();
+  const double a_visc = alpha, b_visc = beta;
+  const int *ilist = list->ilist;
+  const double *pair_kernel = rk_pair_kernel;
+  const int *pair_j = rk_pair_j;
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    if (t2m[type[i]] < 0) continue;
+    const double *pi = rk_node + (bigint) i * stride;
+    const double rhoi = pi[Node::kRho], Vi = pi[Node::kVol], inv_mi = pi[Node::kInvMass],
+                 ci = pi[Node::kCs], hi = pi[Node::kH];
+    const V xi = Vec::load(pi + Node::kX), vi = Vec::load(pi + Node::kV);
+    const double *corri = pi + Node::kCorr;
+    V fi{};
+    Outer Li;
+    double dei = 0.0, divi_contact = 0.0;
+
+    for (bigint k = rk_pair_first[ii]; k < rk_pair_first[ii] + rk_pair_count[ii]; k++) {
+      const double W = pair_kernel[2 * k], gw = pair_kernel[2 * k + 1];
+      const int j = pair_j[k];
+      const double *pj = rk_node + (bigint) j * stride;
+      const V d = Vec::pad(xi - Vec::load(pj + Node::kX));
+      const double rsq = Vec::sum(d * d);
+      if (rsq == 0.0) continue;
+      const double hij = 0.5 * (hi + pj[Node::kH]);
+      const V dv = Vec::pad(vi - Vec::load(pj + Node::kV));
+      const double vdotr = Vec::sum(dv * d);
+      const double rhoj = pj[Node::kRho], Vj = pj[Node::kVol], inv_mj = pj[Node::kInvMass],
+                   cj = pj[Node::kCs];
+      const bool own_j = NEWTON || j < nlocal;
+      V fij;
+
+      if ((frag && frag[i] != frag[j] && frag[i] > 0.0 && frag[j] > 0.0) ||
+          (crack_active && crack_cut(i, j, x[i], x[j]))) {
+        double ds[3] = {0.0, 0.0, 0.0}, dvs[3] = {0.0, 0.0, 0.0}, fc[3] = {0.0, 0.0, 0.0};
+        for (int a = 0; a < DIM; a++) ds[a] = d[a], dvs[a] = dv[a];
+        crk_contact<DIM>(a_visc, b_visc, hij, vdotr, rsq, ci, cj, rhoi, rhoj, pres[i], pres[j],
+                         Vi, Vj, inv_mi, inv_mj, gw, ds, dvs, fc, dei, divi_contact,
+                         own_j ? de + j : nullptr, own_j ? drho_acc + j : nullptr);
+        fij = V{};
+        for (int a = 0; a < DIM; a++) fij[a] = fc[a];
+      } else {
+        // t = c0 + M x and s = A + (A B) . x of node i (x_ij) and of node j
+        // (x_ji = -x_ij); in 3-D s is the 4th place of t
+        const double *corrj = pj + Node::kCorr;
+        constexpr int kc = Vec::kCol;
+        const V ti = Vec::load(corri) + Vec::columns_times(corri + kc, d);
+        const V tj = Vec::load(corrj) - Vec::columns_times(corrj + kc, d);
+        double si, sj;
+        if constexpr (DIM == 3) {
+          si = ti[3];
+          sj = tj[3];
+        } else {
+          si = corri[6] + corri[7] * d[0] + corri[8] * d[1];
+          sj = corrj[6] - corrj[7] * d[0] - corrj[8] * d[1];
+        }
+        const V Wv = Vec::splat(W);
+        const V gi = Vec::pad(Wv * ti + Vec::splat(gw * si) * d);    // grad_i W^R_ij
+        const V gj = Vec::pad(Wv * tj - Vec::splat(gw * sj) * d);    // grad_j W^R_ji
+        const V G = gi - gj;
+
+        double vdotr_q = vdotr;
+        if (limited && vdotr < 0.0) {
+          const double gradi = 0.25 * Vec::sum(Vec::columns_times(pi + Node::kQ, d) * d);
+          const double gradj = 0.25 * Vec::sum(Vec::columns_times(pj + Node::kQ, d) * d);
+          vdotr_q = limited_vdotr<DIM>(vdotr, gradi, gradj, rsq, Vi, Vj);
+        }
+        const double visc =
+            monaghan_viscosity(a_visc, b_visc, hij, vdotr_q, rsq, ci, cj, rhoi, rhoj);
+        const double Q = rhoi * rhoj * visc;
+        const double VV = Vi * Vj;
+
+        // m_i a_i = V_i V_j (T_i grad_i W^R_ij - T_j grad_j W^R_ji) - viscosity
+        const V Tgi = Vec::columns_times(pi + Node::kT, gi);
+        const V Tgj = Vec::columns_times(pj + Node::kT, gj);
+        fij = Vec::splat(VV) * (Tgi - Tgj - Vec::splat(0.5 * Q) * G);
+        const double e_pair = 0.25 * VV * Q * Vec::sum(dv * G);
+        dei += e_pair * inv_mi;
+        // L_i = -sum_j V_j v_ij (x) grad_i W^R_ij, L_j = -sum V_i v_ji (x) grad_j W^R_ji
+        Li.subtract(dv, Vec::splat(Vj) * gi);
+        if (own_j) {
+          de[j] += e_pair * inv_mj;
+          Outer::add_outer(L[j], dv, Vec::splat(Vi) * gj);
+        }
+      }
+      fi += fij;
+      if (own_j) {
+        double *fj = f[j];
+        for (int a = 0; a < DIM; a++) fj[a] -= fij[a];
+      }
+      if (acc.tally) {
+        double f3[3] = {0.0, 0.0, 0.0}, d3[3] = {0.0, 0.0, 0.0};
+        for (int a = 0; a < DIM; a++) f3[a] = fij[a], d3[a] = d[a];
+        ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, f3[0], f3[1], f3[2], d3[0], d3[1], d3[2]);
+      }
+    }
+    for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
+    de[i] += dei;
+    drho_acc[i] += rhoi * divi_contact;
+    Outer::add_to(L[i], Li.lo, Li.hi, Li.last);
+  }
+}
+#endif
 
 /* ---------------------------------------------------------------------- */
 

@@ -34,11 +34,41 @@ PairStyle(sph/solid,PairSPHSolid);
 #define SPHFAILURE_PAIR_LOOP
 #endif
 
+// the vectorised CRKSPH force passes need GCC or Clang vector extensions
+// with __builtin_shufflevector (GCC 12, Clang); otherwise eval_crk runs
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_shufflevector)
+#define SPHFAILURE_VECTOR_CRK 1
+#endif
+#endif
+#ifndef SPHFAILURE_VECTOR_CRK
+#define SPHFAILURE_VECTOR_CRK 0
+#endif
+
 namespace SPHFailure {
 class SolidState;
 }
 
 namespace LAMMPS_NS {
+
+// Record layouts of the CRKSPH node records of pair sph/solid, in blocks for
+// the vectorised force passes.  2-D: x, v (3 each), h, rho, c, V, 1/m, sigma
+// as its 2 columns [T_0b, T_1b], the correction as RKPairColumns2 (9), the
+// last velocity gradient of the limiter as the 2 columns of its symmetric
+// part Q = (L + L^T)/2, whose quadratic form x.L.x the limiter takes.  3-D:
+// blocks of 4 doubles, [x, h], [v, rho], [c, V, 1/m, 0], sigma as 3 columns
+// [T_0b, T_1b, T_2b, 0], the correction as the 4 columns of RKPairColumns3,
+// and Q as 3 columns [Q_0b, Q_1b, Q_2b, 0]
+template <int DIM> struct CRKNodeLayout {
+  static constexpr int kX = 0, kV = 3, kH = 6, kRho = 7, kCs = 8, kVol = 9, kInvMass = 10,
+                       kT = 11, kCorr = 15, kCorrSize = SPHFailure::RKPairColumns2::kSize,
+                       kQ = kCorr + kCorrSize, kStride = kQ + 4;
+};
+template <> struct CRKNodeLayout<3> {
+  static constexpr int kX = 0, kH = 3, kV = 4, kRho = 7, kCs = 8, kVol = 9, kInvMass = 10,
+                       kT = 12, kCorr = 24, kCorrSize = SPHFailure::RKPairColumns3::kSize,
+                       kQ = kCorr + kCorrSize, kStride = kQ + 12;
+};
 
 class PairSPHSolid : public Pair {
  public:
@@ -128,8 +158,8 @@ class PairSPHSolid : public Pair {
   // CRKSPH: kernel moments (summed, then reverse-communicated), and per node
   // (local and ghost) one contiguous record of what the pair passes read of
   // the node j of a pair: position, velocity, h, rho, c, volume m/rho, 1/m,
-  // sigma, the linear correction in the pair-loop form RKPairForm and the
-  // last velocity gradient of the limiter
+  // sigma, the linear correction and the last velocity gradient of the
+  // limiter, laid out by CRKNodeLayout
   // (computed for the local nodes, forward-communicated to the ghosts).  One
   // record is a few cache lines instead of one line in each of a dozen arrays.
   // The pairs that interact (inside the kernel support, no NULL type) are
@@ -142,19 +172,9 @@ class PairSPHSolid : public Pair {
   double **rk_moments;
   double *rk_node;
   int rk_msize, rk_csize, rk_nstride;    // values per atom for the run's dimension
-  static constexpr int kNodeX = 0, kNodeV = 3, kNodeH = 6, kNodeRho = 7, kNodeCs = 8,
-                       kNodeVol = 9, kNodeInvMass = 10, kNodeSig = 11, kNodeCorr = 17;
-  // then, in 3-D, the last step's velocity gradient L (limiter) as the
-  // quadratic form x.L.x: L_aa, and L_ab + L_ba for a < b (6 values; in 2-D
-  // the limiter reads L itself, whose 2-wide rows are faster there)
-  template <int DIM> static constexpr int node_last()
-  {
-    return kNodeCorr + SPHFailure::RKPairForm<DIM>::kSize;
-  }
-  template <int DIM> static constexpr int node_stride()
-  {
-    return node_last<DIM>() + (DIM == 3 ? 6 : 0);
-  }
+  template <int DIM> using NodeLayout = CRKNodeLayout<DIM>;
+  int rk_corr_offset() const;    // of the correction in a record of the run's dimension
+  template <int DIM> static constexpr int node_stride() { return NodeLayout<DIM>::kStride; }
   double *rk_pair_kernel;
   int *rk_pair_j, *rk_pair_count;
   bigint *rk_pair_first;
@@ -195,6 +215,13 @@ class PairSPHSolid : public Pair {
                                             int iito);
   template <class Shape, int NEWTON, int TENSILE, int DIM>
   SPHFAILURE_PAIR_LOOP void eval_crk(const Shape &shape, const Accum &acc, int iifrom, int iito);
+  // the conservative form without artificial stress with the 3-vectors of a
+  // pair in 4-wide vectors (3-D) or its 2-vectors in 2-wide ones (2-D)
+#if SPHFAILURE_VECTOR_CRK
+  template <class Shape, int NEWTON, int DIM>
+  SPHFAILURE_PAIR_LOOP void eval_crk_vector(const Shape &shape, const Accum &acc, int iifrom,
+                                            int iito);
+#endif
   template <class Shape, int NEWTON> void eval_crk_dispatch(const Shape &shape);
 
   void allocate();

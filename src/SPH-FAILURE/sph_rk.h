@@ -229,6 +229,61 @@ template <int D> struct RKPairForm {
   }
 };
 
+// the 2-D pair form as columns, for a force pass that holds the 2-vectors of
+// a pair in 2-wide vectors: with x = x_i - x_j,
+//   t = c0 + M_.0 x_0 + M_.1 x_1,   s = A + (A B) . x,
+// stored as [c0], [M_.0], [M_.1], [A, (A B)_0, (A B)_1], so that
+// d_g W^R_ij = W t_g + gw s x_g (RKPairForm::gradient)
+struct RKPairColumns2 {
+  static constexpr int kSize = 9;
+  static void from_pair_form(const double *p, double *c)
+  {
+    using P = RKPairForm<2>;
+    for (int g = 0; g < 2; g++) {
+      c[g] = p[P::kC0 + g];
+      c[2 + g] = p[P::kM + 2 * g];        // M_g0
+      c[4 + g] = p[P::kM + 2 * g + 1];    // M_g1
+    }
+    c[6] = p[P::kA];
+    c[7] = p[P::kAB];
+    c[8] = p[P::kAB + 1];
+  }
+  static inline void gradient(const double *c, const double *x, double W, double gw,
+                              double *grad)
+  {
+    const double s = gw * (c[6] + c[7] * x[0] + c[8] * x[1]);
+    for (int g = 0; g < 2; g++) grad[g] = W * (c[g] + c[2 + g] * x[0] + c[4 + g] * x[1]) + s * x[g];
+  }
+};
+
+// the 3-D pair form as 4 columns of 4 doubles, for a force pass that holds
+// the 3-vectors of a pair in 4-wide vectors: with x = x_i - x_j,
+//   t = col0 + sum_a col(a+1) x_a,   col0 = [c0, A],  col(a+1) = [M_.a, (A B)_a],
+// gives t_g = c0_g + sum_a M_ga x_a and, in the 4th place, s = A + (A B) . x,
+// so that d_g W^R_ij = W t_g + gw s x_g (RKPairForm::gradient)
+struct RKPairColumns3 {
+  static constexpr int kSize = 16;
+  static void from_pair_form(const double *p, double *c)
+  {
+    using P = RKPairForm<3>;
+    for (int g = 0; g < 3; g++) c[g] = p[P::kC0 + g];
+    c[3] = p[P::kA];
+    for (int a = 0; a < 3; a++) {
+      for (int g = 0; g < 3; g++) c[4 + 4 * a + g] = p[P::kM + 3 * g + a];
+      c[4 + 4 * a + 3] = p[P::kAB + a];
+    }
+  }
+  static inline void gradient(const double *c, const double *x, double W, double gw,
+                              double *grad)
+  {
+    double t[4];
+    for (int g = 0; g < 4; g++)
+      t[g] = c[g] + c[4 + g] * x[0] + c[8 + g] * x[1] + c[12 + g] * x[2];
+    const double s = gw * t[3];
+    for (int g = 0; g < 3; g++) grad[g] = W * t[g] + s * x[g];
+  }
+};
+
 }    // namespace SPHFailure
 
 #endif

@@ -275,3 +275,38 @@ TEST(RKPairForm, GradientEqualsTheCorrectedKernelGradient)
   check(std::integral_constant<int, 2>());
   check(std::integral_constant<int, 3>());
 }
+
+TEST(RKPairColumns, GradientEqualsThePairForm)
+{
+  // the column layouts of the vectorised force passes hold the same numbers
+  // as RKPairForm: same gradient for random corrections and separations, and
+  // in 3-D the 4th place of col0 + sum_a col(a+1) x_a is A + (A B) . x
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; trial++) {
+    double c2[RKCorrection<2>::kSize], p2[RKPairForm<2>::kSize], col2[RKPairColumns2::kSize];
+    double c3[RKCorrection<3>::kSize], p3[RKPairForm<3>::kSize], col3[RKPairColumns3::kSize];
+    for (double &v : c2) v = u(rng);
+    for (double &v : c3) v = u(rng);
+    RKPairForm<2>::from_correction(c2, p2);
+    RKPairForm<3>::from_correction(c3, p3);
+    RKPairColumns2::from_pair_form(p2, col2);
+    RKPairColumns3::from_pair_form(p3, col3);
+    const double W = 0.5 + 0.5 * u(rng), gw = u(rng);
+    const double x[3] = {u(rng), u(rng), u(rng)};
+    double ref[3], got[3];
+    RKPairForm<2>::gradient(p2, x, W, gw, ref);
+    RKPairColumns2::gradient(col2, x, W, gw, got);
+    for (int a = 0; a < 2; a++) EXPECT_NEAR(got[a], ref[a], 1e-14 * (1.0 + std::fabs(ref[a])));
+    RKPairForm<3>::gradient(p3, x, W, gw, ref);
+    RKPairColumns3::gradient(col3, x, W, gw, got);
+    for (int a = 0; a < 3; a++) EXPECT_NEAR(got[a], ref[a], 1e-14 * (1.0 + std::fabs(ref[a])));
+    using P = RKPairForm<3>;
+    double s = p3[P::kA], s_col = col3[3];
+    for (int a = 0; a < 3; a++) {
+      s += p3[P::kAB + a] * x[a];
+      s_col += col3[4 + 4 * a + 3] * x[a];
+    }
+    EXPECT_NEAR(s_col, s, 1e-14 * (1.0 + std::fabs(s)));
+  }
+}

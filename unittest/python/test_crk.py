@@ -140,6 +140,58 @@ def test_momentum_conserved_in_3d_impact(tmp_path):
     assert np.abs(e / e[0] - 1).max() < 2e-3
 
 
+IMPACT_2D = """
+units si
+dimension 2
+boundary s s p
+atom_style atomic
+atom_modify map array
+variable dx equal 1.0e-3
+lattice sq ${dx} origin 0.5 0.5 0.0
+region all block 0 22 0 10 -0.5 0.5 units lattice
+region a block 0 12 0 10 -0.5 0.5 units lattice
+region b block 12.5 20.5 2 8 -0.5 0.5 units lattice
+create_box 2 all
+create_atoms 1 region a
+create_atoms 2 region b
+mass * $(7900*v_dx^2)
+reset_atoms id sort yes
+group b type 2
+velocity b set -300 20 0 units box
+pair_style sph/solid kernel wendland2 formulation crk
+pair_coeff * * steinberg1996.sphmat steel_304 steel_304
+fix sph all sph/solid h $(1.3*v_dx) cfl 0.25
+fix 2d all enforce2d
+neighbor $(0.5*v_dx) bin
+thermo 20
+run 200
+"""
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_vector_pass_matches_scalar_pass(tmp_path, dim):
+    """The default form (conservative, no artificial stress) runs a force
+    pass that holds the vectors of a pair in SIMD vectors; with a vanishing
+    artificial stress (tensile 1e-12) the scalar pass runs the same sums.
+    An impact that compresses, shears and releases (limiter active) must end
+    in the same state with either pass, to round-off."""
+    script = IMPACT_2D if dim == 2 else IMPACT
+    script += "write_dump all custom final.dump id x y z vx vy vz modify format float %.17g sort id\n"
+    frames = []
+    for tag, opts in (("vector", ""), ("scalar", " tensile 1.0e-12 4")):
+        wd = tmp_path / tag
+        run_lammps(script.replace("formulation crk", "formulation crk" + opts), str(wd))
+        frames.append(read_frame(str(wd / "final.dump"))[1])
+    a, b = frames
+    assert np.array_equal(a["id"], b["id"])
+    # the impact has happened: many nodes between rest and the impact speed
+    assert np.count_nonzero((np.abs(a["vx"]) > 10.0) & (np.abs(a["vx"]) < 250.0)) > 20
+    for c in ("vx", "vy", "vz")[:dim]:
+        assert np.abs(a[c] - b[c]).max() < 1e-8 * 300.0, c
+    for c in ("x", "y", "z")[:dim]:
+        assert np.abs(a[c] - b[c]).max() < 1e-12, c
+
+
 ERRORS = [
     ("formulation crk gradient corrected", r"formulation crk \(the default\) cannot be combined"),
     ("gradient corrected", r"formulation crk \(the default\) cannot be combined.*formulation standard"),
