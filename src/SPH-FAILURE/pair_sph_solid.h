@@ -35,10 +35,13 @@ PairStyle(sph/solid,PairSPHSolid);
 #endif
 
 // the vectorised CRKSPH force passes need GCC or Clang vector extensions
-// with __builtin_shufflevector (GCC 12, Clang); otherwise eval_crk runs
+// with __builtin_shufflevector (GCC 12, Clang); otherwise, or with
+// -DSPHFAILURE_VECTOR_CRK=0, the scalar eval_crk runs every form
+#ifndef SPHFAILURE_VECTOR_CRK
 #if defined(__has_builtin)
 #if __has_builtin(__builtin_shufflevector)
 #define SPHFAILURE_VECTOR_CRK 1
+#endif
 #endif
 #endif
 #ifndef SPHFAILURE_VECTOR_CRK
