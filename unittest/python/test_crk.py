@@ -174,22 +174,26 @@ def test_vector_pass_matches_scalar_pass(tmp_path, dim):
     pass that holds the vectors of a pair in SIMD vectors; with a vanishing
     artificial stress (tensile 1e-12) the scalar pass runs the same sums.
     An impact that compresses, shears and releases (limiter active) must end
-    in the same state with either pass, to round-off."""
+    in the same state with either pass, to round-off, and so must the
+    vectorised pass on 2 ranks."""
     script = IMPACT_2D if dim == 2 else IMPACT
     script += "write_dump all custom final.dump id x y z vx vy vz modify format float %.17g sort id\n"
     frames = []
-    for tag, opts in (("vector", ""), ("scalar", " tensile 1.0e-12 4")):
+    # the scalar pass, and the vectorised one on 2 ranks (corrections of ghosts)
+    for tag, opts, nprocs in (("vector", "", 1), ("scalar", " tensile 1.0e-12 4", 1),
+                              ("vector_np2", "", 2)):
         wd = tmp_path / tag
-        run_lammps(script.replace("formulation crk", "formulation crk" + opts), str(wd))
+        run_lammps(script.replace("formulation crk", "formulation crk" + opts), str(wd), nprocs)
         frames.append(read_frame(str(wd / "final.dump"))[1])
-    a, b = frames
-    assert np.array_equal(a["id"], b["id"])
+    a = frames[0]
     # the impact has happened: many nodes between rest and the impact speed
     assert np.count_nonzero((np.abs(a["vx"]) > 10.0) & (np.abs(a["vx"]) < 250.0)) > 20
-    for c in ("vx", "vy", "vz")[:dim]:
-        assert np.abs(a[c] - b[c]).max() < 1e-8 * 300.0, c
-    for c in ("x", "y", "z")[:dim]:
-        assert np.abs(a[c] - b[c]).max() < 1e-12, c
+    for b in frames[1:]:
+        assert np.array_equal(a["id"], b["id"])
+        for c in ("vx", "vy", "vz")[:dim]:
+            assert np.abs(a[c] - b[c]).max() < 1e-8 * 300.0, c
+        for c in ("x", "y", "z")[:dim]:
+            assert np.abs(a[c] - b[c]).max() < 1e-12, c
 
 
 ERRORS = [
