@@ -165,9 +165,9 @@ template <int DIM> struct CrkVec {
 #endif
 
 // the viscous v_ij . x_ij of the CRKSPH viscosity with the velocities
-// reconstructed to the midpoint (Frontiere et al. 2017, sec. 2.4): g_i, g_j
-// are the projections (x_ij / 2) . L . (x_ij / 2) of each node's last
-// velocity gradient; the van Leer limiter of min(g_i/g_j, g_j/g_i) is 0 for
+// reconstructed to the midpoint (the limited viscosity of Frontiere, Raskin
+// & Owen 2017; see eval_crk): g_i, g_j are the projections
+// (x_ij / 2) . L . (x_ij / 2) of each node's last velocity gradient; the van Leer limiter of min(g_i/g_j, g_j/g_i) is 0 for
 // opposite signs, else 4 r / (1 + r)^2 of r = g_i / g_j, which is
 // 4 g_i g_j / (g_i + g_j)^2, the same for r and 1/r (one division)
 template <int DIM>
